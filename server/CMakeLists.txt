@@ -1,5 +1,5 @@
 # vlpg_server: adapters (JSON, config) and the vlpg-nav executable.
-file(GLOB VLPG_SERVER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
+file(GLOB_RECURSE VLPG_SERVER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 list(REMOVE_ITEM VLPG_SERVER_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cc)
 add_library(vlpg_server STATIC ${VLPG_SERVER_SOURCES})
 target_include_directories(vlpg_server PUBLIC ${PROJECT_SOURCE_DIR})

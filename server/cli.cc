@@ -13,6 +13,7 @@
 #include "db/db_error.h"
 #include "db/graph_store.h"
 #include "server/cli_options.h"
+#include "server/eval_command.h"
 #include "server/explore_command.h"
 #include "server/lattice_survey_run.h"
 #include "server/version.h"
@@ -145,6 +146,8 @@ void query(const CliOptions& o, Session& s, std::ostream& out) {
 int run(const CliOptions& o, std::ostream& out, std::ostream& err) {
   if (o.command == "help") {
     out << cli_usage();
+    out << "  vlpg-nav eval [--world DIR] [--methods all|LIST] [--episodes N] ...  the paper's "
+           "evaluation (eval --help)\n";
     return 0;
   }
   if (o.command == "version") {
@@ -180,6 +183,7 @@ int run(const CliOptions& o, std::ostream& out, std::ostream& err) {
 
 int run_cli(std::span<const std::string> args, std::ostream& out, std::ostream& err) {
   try {
+    if (!args.empty() && args[0] == "eval") return run_eval_cli(args.subspan(1), out, err);
     return run(parse_cli(args), out, err);
   } catch (const UsageError& e) {
     err << "vlpg-nav: " << e.what() << "\n";

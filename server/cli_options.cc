@@ -4,7 +4,6 @@
 #include <cmath>
 
 namespace vlpg::server {
-namespace {
 
 double parse_double(const std::string& flag, const std::string& value, double lo) {
   double v = 0.0;
@@ -26,7 +25,6 @@ int parse_int(const std::string& flag, const std::string& value, int lo) {
   return v;
 }
 
-// Parses "x,y,theta" (metres, metres, radians).
 Pose2 parse_pose(const std::string& flag, const std::string& value) {
   double v[3] = {0.0, 0.0, 0.0};
   const char* p = value.data();
@@ -41,8 +39,6 @@ Pose2 parse_pose(const std::string& flag, const std::string& value) {
   if (p != end) throw UsageError(flag + ": expected x,y,theta (m, m, rad), got '" + value + "'");
   return {v[0], v[1], v[2]};
 }
-
-}  // namespace
 
 CliOptions parse_cli(std::span<const std::string> args) {
   CliOptions o;

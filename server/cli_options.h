@@ -37,6 +37,13 @@ struct CliOptions {
   std::optional<Pose2> start;  // explore: start pose (x, y, theta); unset = the default start.
 };
 
+// Flag values; each throws UsageError naming 'flag' and the value. A number > 'lo':
+double parse_double(const std::string& flag, const std::string& value, double lo);
+// An integer >= 'lo':
+int parse_int(const std::string& flag, const std::string& value, int lo);
+// "x,y,theta" (metres, metres, radians):
+Pose2 parse_pose(const std::string& flag, const std::string& value);
+
 // Parses 'args' (without the program name); throws UsageError.
 CliOptions parse_cli(std::span<const std::string> args);
 

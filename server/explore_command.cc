@@ -27,40 +27,6 @@ constexpr double kStartClearanceRadii = 2.0;  // A start needs this many robot r
 constexpr double kStartSearchRadiusM = 3.0;   // How far a start may move to find it, m.
 constexpr double kNodeTickLengthM = 0.15;     // Length of a node's heading tick in the PNG, m.
 
-std::string site_name(const std::filesystem::path& world_dir) {
-  std::filesystem::path p = std::filesystem::absolute(world_dir).lexically_normal();
-  if (p.filename().empty()) p = p.parent_path();
-  return p.filename().string();
-}
-
-// 'requested' when it has the clearance, else the nearest cell centre that has it.
-Pose2 clear_start(const OccupancyGrid& map, const Pose2& requested, double radius_m) {
-  const DistanceField field(map, DistanceFieldOptions{});
-  const double needed = kStartClearanceRadii * radius_m;
-  if (field.interpolate(requested.translation()) >= needed) return requested;
-  const CellIndex center = map.world_to_cell_unchecked(requested.translation());
-  const int r = static_cast<int>(std::ceil(kStartSearchRadiusM / map.resolution()));
-  std::optional<Pose2> best;
-  double best_d = std::numeric_limits<double>::infinity();
-  for (int dy = -r; dy <= r; ++dy) {
-    for (int dx = -r; dx <= r; ++dx) {
-      const CellIndex c{center.x + dx, center.y + dy};
-      const Eigen::Vector2d p = map.cell_center(c);
-      const double d = (p - requested.translation()).norm();
-      if (d < best_d && map.in_bounds(c) && field.at(c) >= needed) {
-        best_d = d;
-        best = Pose2{p.x(), p.y(), requested.theta};
-      }
-    }
-  }
-  if (!best) {
-    throw std::invalid_argument("explore: no cell within " + std::to_string(kStartSearchRadiusM) +
-                                " m of the start (" + std::to_string(requested.x) + ", " +
-                                std::to_string(requested.y) + ") has " + std::to_string(needed) +
-                                " m of clearance");
-  }
-  return *best;
-}
 
 cv::Point to_pixel(const OccupancyGrid& map, const Eigen::Vector2d& p, int scale) {
   const Eigen::Vector2d g = map.world_to_grid(p) * scale;
@@ -105,7 +71,47 @@ void print_progress(std::ostream& out, const ExplorationProgress& p) {
       << p.wall_s << " s   " << std::flush;
 }
 
+// 'requested' when it has the clearance, else the nearest cell centre that has it.
+Pose2 clear_start(const OccupancyGrid& map, const Pose2& requested, double radius_m) {
+  const DistanceField field(map, DistanceFieldOptions{});
+  const double needed = kStartClearanceRadii * radius_m;
+  if (field.interpolate(requested.translation()) >= needed) return requested;
+  const CellIndex center = map.world_to_cell_unchecked(requested.translation());
+  const int r = static_cast<int>(std::ceil(kStartSearchRadiusM / map.resolution()));
+  std::optional<Pose2> best;
+  double best_d = std::numeric_limits<double>::infinity();
+  for (int dy = -r; dy <= r; ++dy) {
+    for (int dx = -r; dx <= r; ++dx) {
+      const CellIndex c{center.x + dx, center.y + dy};
+      const Eigen::Vector2d p = map.cell_center(c);
+      const double d = (p - requested.translation()).norm();
+      if (d < best_d && map.in_bounds(c) && field.at(c) >= needed) {
+        best_d = d;
+        best = Pose2{p.x(), p.y(), requested.theta};
+      }
+    }
+  }
+  if (!best) {
+    throw std::invalid_argument("explore: no cell within " + std::to_string(kStartSearchRadiusM) +
+                                " m of the start (" + std::to_string(requested.x) + ", " +
+                                std::to_string(requested.y) + ") has " + std::to_string(needed) +
+                                " m of clearance");
+  }
+  return *best;
+}
+
 }  // namespace
+
+std::string world_site_name(const std::filesystem::path& world_dir) {
+  std::filesystem::path p = std::filesystem::absolute(world_dir).lexically_normal();
+  if (p.filename().empty()) p = p.parent_path();
+  return p.filename().string();
+}
+
+Pose2 resolve_start(const OccupancyGrid& map, const std::optional<Pose2>& requested,
+                    double radius_m) {
+  return clear_start(map, requested.value_or(kDefaultStart), radius_m);
+}
 
 void ExploreCommandOptions::validate() const {
   if (start && !start->is_finite()) {
@@ -131,10 +137,9 @@ ExploreReport explore_into_store(const std::filesystem::path& world_dir,
   const World world = load_world(world_dir);
   const auto encoder = std::make_unique<SimEncoder>(world.objects, SimEncoderOptions{});
   ExploreReport report;
-  report.site = site_name(world_dir);
+  report.site = world_site_name(world_dir);
   report.encoder_id = encoder->id();
-  report.start = clear_start(world.map, options.start.value_or(kDefaultStart),
-                             options.exploration.limits.radius_m);
+  report.start = resolve_start(world.map, options.start, options.exploration.limits.radius_m);
 
   GraphStore store = GraphStore::open(db_path);
   store.register_encoder(encoder->id(), encoder->dim(),

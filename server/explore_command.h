@@ -10,6 +10,7 @@
 
 #include "core/geometry/pose2.h"
 #include "core/graph/pose_graph.h"
+#include "core/map/occupancy_grid.h"
 #include "core/nav/exploration_options.h"
 #include "core/nav/exploration_result.h"
 
@@ -50,6 +51,15 @@ struct ExploreReport {
 ExploreReport explore_into_store(const std::filesystem::path& world_dir,
                                  const std::filesystem::path& db_path,
                                  const ExploreCommandOptions& options, std::ostream& progress);
+
+// The site a world folder's graph is stored under: the folder's name.
+std::string world_site_name(const std::filesystem::path& world_dir);
+
+// The start pose exploration and evaluation use: 'requested' (default: the default world's
+// evaluation start (1.5, 6.2, 0)) when it has 2 robot radii ('radius_m') of clearance, else the
+// nearest cell centre within 3 m that has it. Throws std::invalid_argument when none has.
+Pose2 resolve_start(const OccupancyGrid& map, const std::optional<Pose2>& requested,
+                    double radius_m);
 
 // The CLI entry point: explore_into_store(); returns the process exit code (0).
 int run_explore(const std::filesystem::path& world_dir, const std::filesystem::path& db_path,

@@ -9,7 +9,8 @@ file(GLOB_RECURSE VLPG_TEST_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/core/*_test.cc
      ${CMAKE_CURRENT_SOURCE_DIR}/db/*_test.cc
      ${CMAKE_CURRENT_SOURCE_DIR}/server/*_test.cc
-     ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cc)
+     ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cc
+     ${CMAKE_CURRENT_SOURCE_DIR}/api/*_test.cc)
 foreach(src IN LISTS VLPG_TEST_SOURCES)
   file(RELATIVE_PATH rel ${CMAKE_CURRENT_SOURCE_DIR} ${src})
   string(REGEX REPLACE "\\.cc$" "" name ${rel})

@@ -11,6 +11,7 @@
 #include "core/map/distance_field.h"
 #include "core/nav/exploration_map.h"
 #include "core/nav/frontier.h"
+#include "core/nav/rotation_shim.h"
 #include "core/planning/costmap.h"
 #include "core/planning/planner_error.h"
 #include "core/planning/theta_star.h"
@@ -53,6 +54,7 @@ class Explorer {
   void observe();
   void refresh_maps(bool force);
   void offer_node();
+  bool view_says_stop();
   bool select_goal();
   bool plan_to(const Pose2& goal);
   void drop_goal(bool blacklist);
@@ -102,6 +104,10 @@ ExplorationResult Explorer::run() {
     if (now + kTimeEpsilonS >= next_node_s) {
       offer_node();
       next_node_s += options_.node_period_s;
+      if (view_says_stop()) {
+        result_.stop = ExplorationStop::kStoppedByView;
+        break;
+      }
     }
     if (now + kTimeEpsilonS >= next_progress_s) {
       report_progress();
@@ -181,6 +187,11 @@ void Explorer::offer_node() {
   if (callbacks_.on_node && callbacks_.on_node(input)) ++result_.nodes_inserted;
 }
 
+bool Explorer::view_says_stop() {
+  if (!callbacks_.stop_on_view) return false;
+  return callbacks_.stop_on_view(camera_.render_view(robot_.pose()), robot_.estimated_pose());
+}
+
 std::optional<CellIndex> Explorer::planning_start() const {
   const std::optional<CellIndex> cell = costmap_->world_to_cell(robot_.pose().translation());
   if (!cell) return std::nullopt;
@@ -248,18 +259,14 @@ bool Explorer::plan_to(const Pose2& goal) {
   }
 }
 
-// Nav2's RotationShimController idea: facing far away from the path, turn in place first (the
-// local planner's short search turns slowly from there).
 void Explorer::rotate_towards_path(WaypointFollowerStep& step) const {
-  const Pose2& robot = robot_.pose();
-  const Pose2& target = follower_->progress().lookahead();
-  const Eigen::Vector2d to_target = target.translation() - robot.translation();
-  if (to_target.norm() < options_.follower.goal_tolerance_m) return;
-  const double error = angle_difference(robot.theta, std::atan2(to_target.y(), to_target.x()));
-  if (std::abs(error) <= options_.rotate_in_place_rad) return;
-  const double w =
-      std::min(options_.limits.w_max_radps, options_.rotate_gain_per_s * std::abs(error));
-  step.command = {0.0, std::copysign(w, error)};
+  RotationShimOptions shim;
+  shim.rotate_in_place_rad = options_.rotate_in_place_rad;
+  shim.rotate_gain_per_s = options_.rotate_gain_per_s;
+  shim.max_turn_radps = options_.limits.w_max_radps;
+  shim.min_distance_m = options_.follower.goal_tolerance_m;
+  step.command = rotate_towards(robot_.pose(), follower_->progress().lookahead().translation(),
+                                step.command, shim);
 }
 
 void Explorer::drop_goal(bool blacklist) {

@@ -12,6 +12,7 @@ namespace vlpg {
 enum class ExplorationStop {
   kNoReachableFrontier,  // Done: every frontier was explored or given up.
   kMaxSimTime,           // ExplorationOptions.max_sim_time_s ran out.
+  kStoppedByView,        // ExplorationCallbacks.stop_on_view asked to stop.
 };
 
 // What an exploration did and built.

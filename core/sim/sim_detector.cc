@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/sim/concept_space_random.h"
+#include "core/sim/object_match.h"
 
 namespace vlpg {
 namespace {
@@ -28,12 +29,6 @@ DetectionDraws draw(std::string_view phrase, std::uint64_t seed) {
   for (double& e : d.edges) e = draw_standard_normal(rng);
   d.score = draw_standard_normal(rng);
   return d;
-}
-
-bool names(const WorldObject& object, const std::string& phrase) {
-  if (normalize_words(object.category) == phrase) return true;
-  return std::any_of(object.aliases.begin(), object.aliases.end(),
-                     [&](const std::string& alias) { return normalize_words(alias) == phrase; });
 }
 
 int noisy_edge(int edge, double sigma_px, double normal, int size) {
@@ -68,7 +63,7 @@ std::optional<Detection> SimDetector::detect_view(const CameraView& view, const 
     if (seen.columns < options_.min_visible_columns) continue;
     const WorldObject& object = world.objects[static_cast<std::size_t>(seen.object)];
     const VisibleObject** best = nullptr;
-    if (names(object, phrase)) {
+    if (object_named_by(object, phrase)) {
       best = &target;
     } else if (space_.confusable(phrase, object.category)) {
       best = &confusable;

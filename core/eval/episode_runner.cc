@@ -1,0 +1,240 @@
+#include "core/eval/episode_runner.h"
+
+#include <chrono>
+#include <cmath>
+#include <functional>
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "core/eval/sae.h"
+#include "core/graph/viewpoint_query.h"
+#include "core/nav/exploration.h"
+#include "core/nav/mission_controller.h"
+#include "core/planning/bbox_depth.h"
+#include "core/sim/column_camera.h"
+#include "core/sim/sim_detector.h"
+
+namespace vlpg {
+
+struct EpisodeRunner::Outcome {
+  MissionResult mission;
+  std::vector<Pose2> trajectory;  // True poses.
+  double path_length_m = 0.0;
+  double sim_time_s = 0.0;
+  Pose2 final_pose;  // True.
+  std::optional<ProbabilityMapSnapshot> probability_map;
+};
+
+namespace {
+
+using WallClock = std::chrono::steady_clock;
+
+// Mixes the parts of a scenario into one seed, so every method of (object, perturbation, seed)
+// meets the same world, start and noise.
+std::uint64_t scenario_seed(const EpisodeSpec& spec) {
+  std::uint64_t h = spec.seed * 0x9E3779B97F4A7C15ULL;
+  h ^= std::hash<std::string>{}(spec.object) + 0x632BE59BD9B4E019ULL + (h << 6) + (h >> 2);
+  h ^= static_cast<std::uint64_t>(spec.perturbation) * 0xBF58476D1CE4E5B9ULL;
+  return h;
+}
+
+// Steps the robot under 'controller' until the mission ends, recording the true trajectory.
+void drive(MissionController& controller, SimulatedRobot& robot, std::vector<Pose2>& trajectory,
+           double& path_length_m) {
+  while (controller.tick()) {
+    const Pose2 before = robot.true_pose();
+    robot.step();
+    path_length_m += distance(before, robot.true_pose());
+    trajectory.push_back(robot.true_pose());
+  }
+}
+
+}  // namespace
+
+void EpisodeRunnerOptions::validate() const {
+  mission.validate();
+  robot.validate();
+  scenario.validate();
+  ground_truth.validate();
+  frontier.validate();
+  if (!(std::isfinite(approach_distance_m) && approach_distance_m > 0.0)) {
+    throw std::invalid_argument("EpisodeRunnerOptions.approach_distance_m must be positive, got " +
+                                std::to_string(approach_distance_m));
+  }
+  if (trajectory_stride < 1) {
+    throw std::invalid_argument("EpisodeRunnerOptions.trajectory_stride must be >= 1, got " +
+                                std::to_string(trajectory_stride));
+  }
+}
+
+EpisodeRunner::EpisodeRunner(const World& world, std::string world_name, const PoseGraph& graph,
+                             const SimEncoder& encoder, const Pose2& nominal_start,
+                             const EpisodeRunnerOptions& options)
+    : world_(world),
+      world_name_(std::move(world_name)),
+      graph_(graph),
+      encoder_(encoder),
+      nominal_start_(nominal_start),
+      options_(options) {
+  options_.validate();
+}
+
+SimulatedRobotOptions EpisodeRunner::robot_options(const Scenario& scenario,
+                                                   std::uint64_t seed) const {
+  SimulatedRobotOptions o = options_.robot;
+  o.initial_estimate_error = scenario.start_estimate_error;
+  o.robot.odometry_v_sigma = scenario.odometry_relative_sigma;
+  o.robot.odometry_w_sigma = scenario.odometry_relative_sigma;
+  o.robot.odometry_xy_sigma_m = scenario.odometry_xy_sigma_m;
+  o.robot.odometry_theta_sigma_rad = scenario.odometry_theta_sigma_rad;
+  o.robot.seed = seed;
+  o.detector_seed = seed ^ 0xD1B54A32D192ED03ULL;
+  return o;
+}
+
+EpisodeRecord EpisodeRunner::run(const EpisodeSpec& spec) const {
+  const WallClock::time_point wall_start = WallClock::now();
+  // The nominal initial viewpoint decides where the occluder goes and which instance moves.
+  ViewpointQuery query(world_.map, options_.mission.query);
+  const std::vector<float> prompt = encoder_.encode_text("A photo of " + spec.object);
+  const std::vector<float> other = encoder_.encode_text("A photo of something else");
+  const ViewpointQueryResult r = query.run(graph_, {encoder_.id(), prompt, other});
+  const Pose2 viewpoint = r.clusters.empty() ? nominal_start_ : r.clusters.front().best.pose;
+  const ColumnCamera camera(world_, options_.robot.camera);
+  const GroundTruthScore seen =
+      score_end_pose(world_, camera, viewpoint, spec.object, options_.ground_truth);
+  if (!seen.instance) throw ScenarioError("the world holds no \"" + spec.object + "\"");
+
+  const std::uint64_t seed = scenario_seed(spec);
+  const Scenario scenario =
+      make_scenario(world_, spec.perturbation, static_cast<std::size_t>(*seen.instance), viewpoint,
+                    nominal_start_, seed, options_.scenario, options_.robot.limits.radius_m);
+  const Outcome out = spec.method == EvalMethod::kFrontier ? run_frontier(spec, scenario)
+                                                           : run_mission(spec, scenario);
+
+  EpisodeRecord e;
+  e.world = world_name_;
+  e.method = std::string(to_string(spec.method));
+  e.object = spec.object;
+  e.perturbation = std::string(to_string(spec.perturbation));
+  e.seed = spec.seed;
+  const ColumnCamera end_camera(scenario.world, options_.robot.camera);
+  const GroundTruthScore gt = score_end_pose(scenario.world, end_camera, out.final_pose,
+                                             spec.object, options_.ground_truth);
+  const bool timed_out = out.mission.failure == MissionFailure::kTimeout;
+  e.success = gt.success && !timed_out;
+  if (e.success) {
+    e.outcome = "succeeded";
+  } else if (out.mission.state == MissionState::kSucceeded) {
+    e.outcome = "wrong_object";
+  } else {
+    e.outcome = std::string(to_string(out.mission.failure));
+  }
+  if (out.mission.detection) {
+    const Detection& d = *out.mission.detection;
+    e.pixel_error_px =
+        std::abs(0.5 * (d.u_min + d.u_max + 1) - 0.5 * options_.robot.camera.image_width);
+  }
+  e.angular_error_deg = gt.angular_error_deg;
+  e.sae_term = sae_term(e.success, gt.angular_error_deg);
+  e.path_length_m = out.path_length_m;
+  e.sim_time_s = out.sim_time_s;
+  e.replans = out.mission.replans;
+  e.clusters_tried = out.mission.clusters_tried;
+  e.start = scenario.start;
+  e.final_pose = out.final_pose;
+  for (std::size_t i = 0; i < out.trajectory.size(); ++i) {
+    if (i % static_cast<std::size_t>(options_.trajectory_stride) == 0 ||
+        i + 1 == out.trajectory.size()) {
+      e.trajectory.push_back(out.trajectory[i]);
+    }
+  }
+  e.viewpoints = out.mission.viewpoints;
+  e.objects = instance_centers(scenario.world, spec.object);
+  e.probability_map = out.probability_map;
+  e.wall_time_s = std::chrono::duration<double>(WallClock::now() - wall_start).count();
+  return e;
+}
+
+EpisodeRunner::Outcome EpisodeRunner::run_mission(const EpisodeSpec& spec,
+                                                  const Scenario& scenario) const {
+  SimulatedRobot robot(scenario.world, scenario.start,
+                       robot_options(scenario, scenario_seed(spec)));
+  Outcome out;
+  const auto keep_map = [&out](const MissionEvent& event) {
+    if (event.probability_map) out.probability_map = event.probability_map;
+  };
+  MissionController controller({&graph_, &world_.map, &encoder_}, robot, spec.object,
+                               mission_options_for(spec.method, options_.mission), keep_map);
+  out.trajectory.push_back(robot.true_pose());
+  controller.start();
+  drive(controller, robot, out.trajectory, out.path_length_m);
+  out.mission = controller.result();
+  out.sim_time_s = robot.now_s();
+  out.final_pose = robot.true_pose();
+  return out;
+}
+
+EpisodeRunner::Outcome EpisodeRunner::run_frontier(const EpisodeSpec& spec,
+                                                   const Scenario& scenario) const {
+  const SimulatedRobotOptions ro = robot_options(scenario, scenario_seed(spec));
+  const MissionOptions mission = mission_options_for(spec.method, options_.mission);
+  const SimDetector detector(scenario.world.objects, ro.detector);
+  ExplorationOptions eo = options_.frontier;
+  eo.max_sim_time_s = mission.max_duration_s;
+  eo.limits = ro.limits;
+  eo.robot = ro.robot;
+  eo.camera = ro.camera;
+  int consecutive = 0;
+  std::uint64_t frame = 0;
+  std::optional<std::pair<Detection, Pose2>> found;
+  ExplorationCallbacks callbacks;
+  callbacks.stop_on_view = [&](const CameraView& view, const Pose2& estimated) {
+    const std::optional<Detection> d =
+        detector.detect_view(view, scenario.world, spec.object, ro.detector_seed + frame++);
+    consecutive = d && d->score >= mission.min_detection_score ? consecutive + 1 : 0;
+    if (consecutive >= mission.confirm_detections) found.emplace(*d, estimated);
+    return found.has_value();
+  };
+  const ExplorationResult explored =
+      explore(scenario.world, scenario.start, encoder_, eo, callbacks);
+
+  Outcome out;
+  out.trajectory = explored.trajectory;
+  out.path_length_m = explored.driven_m;
+  out.sim_time_s = explored.sim_time_s;
+  out.final_pose = explored.trajectory.back();
+  out.mission.state = MissionState::kAborted;
+  out.mission.failure = explored.stop == ExplorationStop::kMaxSimTime ? MissionFailure::kTimeout
+                                                                      : MissionFailure::kNotFound;
+  if (!found) return out;
+
+  // Approach the detection: the object point at the box centre's bearing and map range.
+  const CameraModel model(ro.camera);
+  const auto& [detection, estimated] = *found;
+  const double u = 0.5 * (detection.u_min + detection.u_max + 1);
+  const double bearing = estimated.theta + model.bearing_of_column(u);
+  const double range =
+      bbox_range(scenario.world.map, estimated, u, model).value_or(ro.camera.max_range_m);
+  const Eigen::Vector2d dir(std::cos(bearing), std::sin(bearing));
+  const Eigen::Vector2d at =
+      estimated.translation() + std::max(0.0, range - options_.approach_distance_m) * dir;
+  const Pose2 approach{at.x(), at.y(), bearing};
+
+  SimulatedRobotOptions after = ro;
+  // The odometry restarts at the true pose; keep the estimate where exploration left it.
+  after.initial_estimate_error = estimated.compose(out.final_pose.inverse());
+  MissionOptions m = mission;
+  m.max_duration_s = std::max(1e-3, mission.max_duration_s - explored.sim_time_s);
+  SimulatedRobot robot(scenario.world, out.final_pose, after);
+  MissionController controller({nullptr, &world_.map, &encoder_}, robot, spec.object, m);
+  controller.start_with_viewpoint(approach);
+  drive(controller, robot, out.trajectory, out.path_length_m);
+  out.mission = controller.result();
+  out.sim_time_s += robot.now_s();
+  out.final_pose = robot.true_pose();
+  return out;
+}
+
+}  // namespace vlpg

@@ -1,0 +1,72 @@
+#ifndef VLPG_CORE_EVAL_EPISODE_RUNNER_H_
+#define VLPG_CORE_EVAL_EPISODE_RUNNER_H_
+
+#include <cstdint>
+#include <string>
+
+#include "core/eval/episode_record.h"
+#include "core/eval/eval_method.h"
+#include "core/eval/ground_truth.h"
+#include "core/eval/scenario.h"
+#include "core/graph/pose_graph.h"
+#include "core/nav/exploration_options.h"
+#include "core/nav/mission_options.h"
+#include "core/sim/sim_encoder.h"
+#include "core/sim/simulated_robot.h"
+#include "core/sim/world.h"
+
+namespace vlpg {
+
+struct EpisodeRunnerOptions {
+  MissionOptions mission;           // The controller; each method switches its parts.
+  SimulatedRobotOptions robot;      // Robot, camera and detector of every episode.
+  ScenarioOptions scenario;         // The perturbations.
+  GroundTruthOptions ground_truth;  // Success at the end pose.
+  ExplorationOptions frontier;      // Baseline 1's exploration (its time limit is the mission's).
+  // Baseline 1 drives to this distance from the object it detected, facing it, m, > 0.
+  double approach_distance_m = 1.5;
+  int trajectory_stride = 5;  // EpisodeRecord::trajectory keeps every this many poses, >= 1.
+
+  // Throws std::invalid_argument naming the first field (or part) out of range.
+  void validate() const;
+};
+
+// What an episode is: a method, a queried object, a perturbation and a seed.
+struct EpisodeSpec {
+  EvalMethod method = EvalMethod::kVlpgNav;
+  std::string object;
+  Perturbation perturbation = Perturbation::kNominal;
+  std::uint64_t seed = 1;
+};
+
+// Runs evaluation episodes (paper Sec. V) in one world whose VLPG was built beforehand: builds
+// the perturbed scenario (identical for every method of one object, perturbation and seed),
+// runs the method with the simulated robot in simulated time until the mission ends, and
+// scores the true end pose. run() is const and keeps no state, so threads may share a runner.
+class EpisodeRunner {
+ public:
+  // Keeps references to 'world', 'graph' and 'encoder', which must outlive the runner.
+  EpisodeRunner(const World& world, std::string world_name, const PoseGraph& graph,
+                const SimEncoder& encoder, const Pose2& nominal_start,
+                const EpisodeRunnerOptions& options);
+
+  // Throws ScenarioError when the perturbation cannot be applied for this object and seed.
+  EpisodeRecord run(const EpisodeSpec& spec) const;
+
+ private:
+  struct Outcome;
+  Outcome run_mission(const EpisodeSpec& spec, const Scenario& scenario) const;
+  Outcome run_frontier(const EpisodeSpec& spec, const Scenario& scenario) const;
+  SimulatedRobotOptions robot_options(const Scenario& scenario, std::uint64_t seed) const;
+
+  const World& world_;
+  std::string world_name_;
+  const PoseGraph& graph_;
+  const SimEncoder& encoder_;
+  Pose2 nominal_start_;
+  EpisodeRunnerOptions options_;
+};
+
+}  // namespace vlpg
+
+#endif  // VLPG_CORE_EVAL_EPISODE_RUNNER_H_

@@ -1,0 +1,382 @@
+#include "core/nav/mission_controller.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <utility>
+
+#include "core/geometry/angle.h"
+#include "core/nav/rotation_shim.h"
+#include "core/planning/bbox_depth.h"
+#include "core/planning/planner_error.h"
+#include "core/planning/progress_to_goal.h"
+#include "core/planning/theta_star.h"
+#include "core/search/probability_map_snapshot.h"
+
+namespace vlpg {
+namespace {
+
+constexpr double kStuckProgressM = 0.25;  // A goal this much closer resets the stuck timer, m.
+
+const MissionOptions& validated(const MissionOptions& options) {
+  options.validate();
+  return options;
+}
+
+std::string format_pose(const Pose2& p) {
+  char buffer[96];
+  std::snprintf(buffer, sizeof(buffer), "(%.2f, %.2f, %.0f deg)", p.x, p.y, rad_to_deg(p.theta));
+  return buffer;
+}
+
+double box_centre_u(const Detection& d) { return 0.5 * (d.u_min + d.u_max + 1); }
+
+// Where the local window of a cluster is centred: half the camera range in front of its best
+// viewpoint, where the cluster's views overlap (the object is in front of them, not at them).
+Pose2 search_centre(const Pose2& viewpoint, double range_m) {
+  return {viewpoint.x + 0.5 * range_m * std::cos(viewpoint.theta),
+          viewpoint.y + 0.5 * range_m * std::sin(viewpoint.theta), 0.0};
+}
+
+}  // namespace
+
+MissionController::MissionController(MissionContext context, Robot& robot,
+                                     std::string object_phrase, const MissionOptions& options,
+                                     EventSink sink)
+    : context_(context),
+      robot_(robot),
+      object_(std::move(object_phrase)),
+      options_(validated(options)),
+      sink_(std::move(sink)),
+      camera_(options.camera) {
+  if (object_.empty()) throw std::invalid_argument("MissionController: empty object phrase");
+  start_s_ = robot_.now_s();
+  emit("accepted", "mission accepted: view the " + object_);
+}
+
+bool MissionController::done() const {
+  return result_.state != MissionState::kAccepted && result_.state != MissionState::kExecuting;
+}
+
+void MissionController::start() {
+  result_.state = MissionState::kExecuting;
+  set_phase(MissionPhase::kQuery, "querying the VLPG for \"" + object_ + "\"");
+  if (context_.graph == nullptr || context_.encoder == nullptr || context_.prior_map == nullptr ||
+      context_.graph->size() == 0) {
+    finish(MissionState::kAborted, MissionFailure::kNoGraph, "no visual-language pose graph");
+    return;
+  }
+  ViewpointQuery query(*context_.prior_map, options_.query);
+  const std::vector<float> prompt = context_.encoder->encode_text("A photo of " + object_);
+  const std::vector<float> other = context_.encoder->encode_text("A photo of something else");
+  ViewpointQueryResult r = query.run(*context_.graph, {context_.encoder->id(), prompt, other});
+  if (r.clusters.empty()) {
+    finish(MissionState::kAborted, MissionFailure::kNotFound,
+           "no cluster of VLPG views matches \"" + object_ + "\"");
+    return;
+  }
+  begin(std::move(r.clusters));
+}
+
+void MissionController::start_with_viewpoint(const Pose2& viewpoint) {
+  result_.state = MissionState::kExecuting;
+  ViewpointCluster only;
+  only.best.pose = viewpoint;
+  only.members.push_back(only.best);
+  only.confidence = 1.0;
+  begin({only});
+}
+
+void MissionController::begin(std::vector<ViewpointCluster> clusters) {
+  clusters_ = std::move(clusters);
+  cluster_ = 0;
+  result_.clusters_tried = 1;
+  const ViewpointCluster& c = clusters_.front();
+  emit("viewpoint", "initial viewpoint " + format_pose(c.best.pose) + " from a cluster of " +
+                        std::to_string(c.members.size()) + " views");
+  if (!drive_to(c.best.pose, "initial viewpoint")) handle_miss(robot_.state().pose);
+}
+
+bool MissionController::tick() {
+  if (done()) return false;
+  if (robot_.now_s() - start_s_ >= options_.max_duration_s) {
+    finish(MissionState::kAborted, MissionFailure::kTimeout,
+           "not found within " + std::to_string(static_cast<int>(options_.max_duration_s)) + " s");
+    return false;
+  }
+  const UnicycleState state = robot_.state();
+  const RobotObservation seen = robot_.observe(object_);
+  const bool strong = seen.detection && seen.detection->score >= options_.min_detection_score;
+  consecutive_ = strong ? consecutive_ + 1 : 0;
+  if (strong) {
+    if (!last_detection_) emit("detected", "the " + object_ + " is in view");
+    last_detection_ = seen.detection;
+    last_seen_s_ = seen.stamp_s;
+  } else if (last_detection_ && seen.stamp_s - last_seen_s_ > options_.lost_timeout_s) {
+    last_detection_.reset();
+  }
+  switch (phase_) {
+    case MissionPhase::kNavigate:
+      tick_navigate(state, seen);
+      break;
+    case MissionPhase::kLook:
+      tick_look(seen);
+      break;
+    case MissionPhase::kCenter:
+      tick_center(state, seen);
+      break;
+    default:
+      break;
+  }
+  return !done();
+}
+
+void MissionController::tick_navigate(const UnicycleState& state, const RobotObservation& seen) {
+  (void)seen;
+  if (options_.centering && confirmed() && robot_.capabilities().cmd_vel &&
+      distance(state.pose, *goal_) <= options_.centering_engage_m) {
+    enter_center();
+    return;
+  }
+  if (!robot_.capabilities().cmd_vel) {
+    const NavigationStatus status = robot_.navigation_status();
+    if (status == NavigationStatus::kSucceeded) enter_look();
+    if (status == NavigationStatus::kFailed) handle_miss(state.pose);
+    return;
+  }
+  refresh_maps();
+  WaypointFollowerStep step = follower_->step(state, *field_);
+  if (step.goal_reached) {
+    enter_look();
+    return;
+  }
+  const double now = robot_.now_s();
+  const double to_goal = distance(state.pose, *goal_);
+  if (to_goal < best_goal_distance_m_ - kStuckProgressM) {
+    best_goal_distance_m_ = to_goal;
+    best_goal_time_s_ = now;
+  } else if (now - best_goal_time_s_ > options_.stuck_timeout_s) {
+    emit("stuck", "no progress towards " + format_pose(*goal_) + "; giving the viewpoint up");
+    handle_miss(state.pose);
+    return;
+  }
+  robot_.command_velocity(rotate_towards(state.pose,
+                                         follower_->progress().lookahead().translation(),
+                                         step.command, options_.rotation));
+}
+
+void MissionController::enter_look() {
+  robot_.stop();
+  set_phase(MissionPhase::kLook, "at the viewpoint, looking for the " + object_);
+}
+
+void MissionController::tick_look(const RobotObservation& seen) {
+  robot_.stop();
+  if (confirmed()) {
+    if (options_.centering && robot_.capabilities().cmd_vel) {
+      enter_center();
+    } else {
+      finish(MissionState::kSucceeded, MissionFailure::kNone, "");
+    }
+    return;
+  }
+  if (seen.stamp_s - phase_start_s_ >= options_.look_dwell_s) handle_miss(seen.camera_pose);
+}
+
+void MissionController::enter_center() {
+  if (!centering_) centering_.emplace(options_.centering_term, camera_);
+  if (!center_planner_) center_planner_.emplace(options_.follower.planner);
+  center_planner_->reset();
+  settled_ = 0;
+  set_phase(MissionPhase::kCenter, "centering the " + object_ + " in the camera view");
+}
+
+void MissionController::tick_center(const UnicycleState& state, const RobotObservation& seen) {
+  const double now = seen.stamp_s;
+  if (!last_detection_) {
+    enter_look();
+    return;
+  }
+  const bool fresh = seen.detection && seen.detection->score >= options_.min_detection_score;
+  const double half_width = 0.5 * camera_.options().image_width;
+  if (fresh) {
+    const double u = std::clamp(box_centre_u(*seen.detection), 0.0, 2.0 * half_width);
+    const std::optional<double> range =
+        bbox_range(robot_.occupancy(), seen.camera_pose, u, camera_);
+    centering_->set_observation(seen.camera_pose, u, range.value_or(camera_.options().max_range_m));
+  }
+  const bool centred =
+      fresh && std::abs(box_centre_u(*seen.detection) - half_width) < options_.centred_px;
+  const bool at_rest = std::abs(state.v_mps) < options_.settle_speed_mps &&
+                       std::abs(state.w_radps) < options_.settle_turn_radps;
+  settled_ = centred && at_rest ? settled_ + 1 : 0;
+  if (settled_ >= options_.settle_cycles ||
+      (now - phase_start_s_ >= options_.center_timeout_s && fresh)) {
+    finish(MissionState::kSucceeded, MissionFailure::kNone, "");
+    return;
+  }
+  refresh_maps();
+  // The progress goal is the robot's own position facing the object: centering and zoom
+  // (eqs. 5-7) decide the motion, the progress term only keeps it from wandering.
+  const double bearing = camera_.bearing_of_column(box_centre_u(*last_detection_));
+  const Pose2 hold{state.pose.x, state.pose.y, wrap_angle(state.pose.theta + bearing)};
+  const ProgressToGoal progress({hold}, options_.follower.progress);
+  const std::vector<const ProgressTerm*> terms{&*centering_};
+  const LocalPlannerResult plan = center_planner_->plan(state, *field_, progress, terms);
+  robot_.command_velocity(plan.command);
+}
+
+void MissionController::handle_miss(const Pose2& pose_seen) {
+  robot_.stop();
+  consecutive_ = 0;
+  if (options_.local_search) {
+    if (!search_) {
+      const ViewpointCluster& c = clusters_[cluster_];
+      std::vector<Pose2> views;
+      for (const ScoredNode& n : c.members) views.push_back(n.pose);
+      search_.emplace(robot_.occupancy(),
+                      search_centre(c.best.pose, options_.search.fov.max_range_m), views,
+                      options_.search);
+    }
+    search_->report_miss(pose_seen);
+    phase_ = MissionPhase::kLocalSearch;
+    while (true) {
+      const std::optional<Pose2> next = search_->plan_next(robot_.state().pose);
+      if (!next) break;
+      ++result_.replans;
+      emit("replan", "not in view; local search viewpoint " + std::to_string(search_->replans()) +
+                         " of " + std::to_string(options_.search.max_replans) + " at " +
+                         format_pose(*next));
+      if (drive_to(*next, "local search")) return;
+      search_->report_miss(*next);
+    }
+  }
+  if (try_next_cluster()) return;
+  finish(MissionState::kAborted, MissionFailure::kNotFound,
+         "the " + object_ + " was not found at " + std::to_string(result_.viewpoints.size()) +
+             " viewpoint(s)");
+}
+
+bool MissionController::try_next_cluster() {
+  if (!options_.next_cluster_fallback) return false;
+  while (cluster_ + 1 < clusters_.size() && result_.clusters_tried < options_.max_clusters) {
+    ++cluster_;
+    ++result_.clusters_tried;
+    search_.reset();
+    emit("next_cluster", "trying cluster " + std::to_string(cluster_ + 1) + " of " +
+                             std::to_string(clusters_.size()));
+    if (drive_to(clusters_[cluster_].best.pose, "next cluster")) return true;
+  }
+  return false;
+}
+
+bool MissionController::drive_to(const Pose2& goal, const std::string& why) {
+  const Pose2 robot = robot_.state().pose;
+  result_.viewpoints.push_back(goal);
+  goal_ = goal;
+  path_.clear();
+  if (robot_.capabilities().cmd_vel) {
+    refresh_maps();
+    const std::optional<Pose2> from = planning_start(robot);
+    if (!from) return false;
+    try {
+      Path path = plan_theta_star(*costmap_, *from, goal, options_.global_planner);
+      path.waypoints.front() = robot;
+      path_ = path.waypoints;
+      follower_.emplace(std::move(path.waypoints), options_.follower);
+    } catch (const PlannerError& e) {
+      emit("unreachable", why + " " + format_pose(goal) + " is unreachable: " + e.what());
+      return false;
+    }
+  } else {
+    robot_.navigate_to(goal);
+  }
+  best_goal_distance_m_ = distance(robot, goal);
+  best_goal_time_s_ = robot_.now_s();
+  set_phase(MissionPhase::kNavigate, "driving to the " + why + " " + format_pose(goal));
+  return true;
+}
+
+void MissionController::refresh_maps() {
+  const std::uint64_t version = robot_.occupancy_version();
+  if (field_ && version == map_version_) return;
+  DistanceFieldOptions field_options;
+  field_options.unknown_is_obstacle = true;
+  field_.emplace(robot_.occupancy(), field_options);
+  CostmapOptions costmap = options_.costmap;
+  costmap.robot_radius_m = options_.follower.planner.limits.radius_m;
+  costmap_.emplace(robot_.occupancy(), *field_, costmap);
+  map_version_ = version;
+}
+
+std::optional<Pose2> MissionController::planning_start(const Pose2& robot) const {
+  const std::optional<CellIndex> cell = costmap_->world_to_cell(robot.translation());
+  if (!cell) return std::nullopt;
+  if (!costmap_->is_lethal(*cell)) return robot;
+  const int radius =
+      static_cast<int>(std::ceil(options_.start_search_radius_m / costmap_->resolution()));
+  std::optional<CellIndex> best;
+  int best_d2 = std::numeric_limits<int>::max();
+  for (int dy = -radius; dy <= radius; ++dy) {
+    for (int dx = -radius; dx <= radius; ++dx) {
+      const CellIndex c{cell->x + dx, cell->y + dy};
+      const int d2 = dx * dx + dy * dy;
+      if (d2 <= radius * radius && d2 < best_d2 && !costmap_->is_lethal(c)) {
+        best = c;
+        best_d2 = d2;
+      }
+    }
+  }
+  if (!best) return std::nullopt;
+  const Eigen::Vector2d p = costmap_->cell_center(*best);
+  return Pose2{p.x(), p.y(), robot.theta};
+}
+
+void MissionController::cancel(const std::string& reason) {
+  if (done()) return;
+  finish(MissionState::kCanceled, MissionFailure::kCanceled, reason);
+}
+
+void MissionController::finish(MissionState state, MissionFailure failure,
+                               const std::string& reason) {
+  robot_.stop();
+  result_.state = state;
+  result_.failure = failure;
+  result_.reason = reason;
+  result_.final_pose = robot_.state().pose;
+  result_.detection = last_detection_;
+  result_.duration_s = robot_.now_s() - start_s_;
+  phase_ = MissionPhase::kDone;
+  emit(std::string(to_string(state)),
+       state == MissionState::kSucceeded ? "the " + object_ + " is in view and centred" : reason);
+}
+
+void MissionController::set_phase(MissionPhase phase, const std::string& message) {
+  phase_ = phase;
+  phase_start_s_ = robot_.now_s();
+  emit("phase", message);
+}
+
+void MissionController::emit(const std::string& type, const std::string& message) {
+  if (!sink_) {
+    ++events_;
+    return;
+  }
+  MissionEvent event;
+  event.index = events_++;
+  event.stamp_s = robot_.now_s();
+  event.type = type;
+  event.state = result_.state;
+  event.phase = phase_;
+  event.message = message;
+  event.goal = goal_;
+  if (type == "phase" && phase_ == MissionPhase::kNavigate) event.path = path_;
+  if (type == "detected") event.detection = last_detection_;
+  if (search_ && (type == "replan" || type == "aborted")) {
+    event.probability_map = snapshot_of(search_->probability_map(), search_->window());
+  }
+  sink_(event);
+}
+
+}  // namespace vlpg

@@ -1,0 +1,115 @@
+#ifndef VLPG_CORE_NAV_MISSION_CONTROLLER_H_
+#define VLPG_CORE_NAV_MISSION_CONTROLLER_H_
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/geometry/camera_model.h"
+#include "core/graph/pose_graph.h"
+#include "core/graph/viewpoint_query.h"
+#include "core/map/distance_field.h"
+#include "core/nav/mission_options.h"
+#include "core/nav/mission_types.h"
+#include "core/nav/robot.h"
+#include "core/perception/encoder.h"
+#include "core/planning/costmap.h"
+#include "core/planning/object_centering.h"
+#include "core/planning/waypoint_follower.h"
+#include "core/search/local_search.h"
+
+namespace vlpg {
+
+// What a mission reads and does not own; all must outlive the controller.
+struct MissionContext {
+  const PoseGraph* graph = nullptr;          // The VLPG (unused by start_with_viewpoint()).
+  const OccupancyGrid* prior_map = nullptr;  // The map the VLPG's FOVs are clipped by.
+  const Encoder* encoder = nullptr;          // The graph's encoder, for the two prompts.
+};
+
+// The mission state machine over a Robot (paper Fig. 1-a): initial viewpoint from the VLPG,
+// navigate (Theta* + MPEPC local planner), detect, centre; or, not in view, local search and
+// navigate again; optionally the next-ranked cluster; success, or aborted with a reason. Driven
+// by tick() once per control period from one thread; every transition is a MissionEvent.
+class MissionController {
+ public:
+  using EventSink = std::function<void(const MissionEvent&)>;
+
+  // Throws std::invalid_argument for bad 'options' or an empty 'object_phrase'.
+  MissionController(MissionContext context, Robot& robot, std::string object_phrase,
+                    const MissionOptions& options, EventSink sink = {});
+
+  // Queries the VLPG and drives to the largest cluster's best viewpoint (or aborts: no graph,
+  // nothing matched, unreachable). Throws GraphError when the encoder and graph disagree.
+  void start();
+  // Skips the VLPG: drives to 'viewpoint' as the only candidate (e.g. a detection's approach).
+  void start_with_viewpoint(const Pose2& viewpoint);
+  // One control cycle: observe, decide, command the robot. Returns false once the mission ended.
+  bool tick();
+  // Stops the robot and ends the mission as canceled with 'reason'; no-op once it has ended.
+  void cancel(const std::string& reason);
+
+  MissionState state() const { return result_.state; }
+  MissionPhase phase() const { return phase_; }
+  bool done() const;
+  const MissionResult& result() const { return result_; }
+  const std::string& object_phrase() const { return object_; }
+  const std::vector<ViewpointCluster>& clusters() const { return clusters_; }
+  // The current local search's probability map, if one is running.
+  const LocalSearch* local_search() const { return search_ ? &*search_ : nullptr; }
+
+ private:
+  void begin(std::vector<ViewpointCluster> clusters);
+  void tick_navigate(const UnicycleState& state, const RobotObservation& seen);
+  void tick_look(const RobotObservation& seen);
+  void tick_center(const UnicycleState& state, const RobotObservation& seen);
+  void enter_look();
+  void enter_center();
+  void handle_miss(const Pose2& pose_seen);
+  bool try_next_cluster();
+  bool drive_to(const Pose2& goal, const std::string& why);
+  void refresh_maps();
+  std::optional<Pose2> planning_start(const Pose2& robot) const;
+  bool confirmed() const { return consecutive_ >= options_.confirm_detections; }
+  void finish(MissionState state, MissionFailure failure, const std::string& reason);
+  void emit(const std::string& type, const std::string& message);
+  void set_phase(MissionPhase phase, const std::string& message);
+
+  MissionContext context_;
+  Robot& robot_;
+  std::string object_;
+  MissionOptions options_;
+  EventSink sink_;
+  CameraModel camera_;
+
+  MissionPhase phase_ = MissionPhase::kQuery;
+  MissionResult result_;
+  std::int64_t events_ = 0;
+  double start_s_ = 0.0;
+  std::vector<ViewpointCluster> clusters_;
+  std::size_t cluster_ = 0;
+
+  std::uint64_t map_version_ = 0;
+  std::optional<DistanceField> field_;
+  std::optional<Costmap> costmap_;
+  std::optional<Pose2> goal_;
+  std::vector<Pose2> path_;
+  std::optional<WaypointFollower> follower_;
+  double best_goal_distance_m_ = 0.0;
+  double best_goal_time_s_ = 0.0;
+
+  int consecutive_ = 0;
+  std::optional<Detection> last_detection_;
+  double phase_start_s_ = 0.0;
+  double last_seen_s_ = 0.0;
+  int settled_ = 0;
+  std::optional<ObjectCenteringTerm> centering_;
+  std::optional<LocalPlanner> center_planner_;
+  std::optional<LocalSearch> search_;
+};
+
+}  // namespace vlpg
+
+#endif  // VLPG_CORE_NAV_MISSION_CONTROLLER_H_

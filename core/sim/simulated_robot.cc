@@ -1,0 +1,70 @@
+#include "core/sim/simulated_robot.h"
+
+#include <stdexcept>
+#include <vector>
+
+#include "core/sim/frame_renderer.h"
+
+namespace vlpg {
+
+void SimulatedRobotOptions::validate() const {
+  limits.validate();
+  robot.validate();
+  camera.validate();
+  detector.validate();
+  if (!initial_estimate_error.is_finite()) {
+    throw std::invalid_argument("SimulatedRobotOptions.initial_estimate_error must be finite");
+  }
+}
+
+namespace {
+
+const SimulatedRobotOptions& validated(const SimulatedRobotOptions& options) {
+  options.validate();
+  return options;
+}
+
+}  // namespace
+
+SimulatedRobot::SimulatedRobot(World world, const Pose2& start,
+                               const SimulatedRobotOptions& options)
+    : options_(validated(options)),
+      world_(std::make_unique<const World>(std::move(world))),
+      camera_(std::make_unique<const ColumnCamera>(*world_, options.camera)),
+      detector_(world_->objects, options.detector),
+      robot_(world_->map, options.limits, options.robot, start),
+      clock_(options.robot.control_period_s) {}
+
+UnicycleState SimulatedRobot::state() const {
+  UnicycleState state = robot_.state();
+  state.pose = options_.initial_estimate_error.compose(robot_.estimated_pose());
+  return state;
+}
+
+RobotObservation SimulatedRobot::observe(std::string_view object_phrase) {
+  RobotObservation observation;
+  observation.stamp_s = clock_.now_s();
+  observation.camera_pose = state().pose;
+  observation.detection =
+      detector_.detect_view(view(), *world_, object_phrase, options_.detector_seed + frames_++);
+  return observation;
+}
+
+void SimulatedRobot::navigate_to(const Pose2& goal) {
+  throw std::logic_error("SimulatedRobot has no navigation stack (capability cmd_vel only); goal " +
+                         std::to_string(goal.x) + ", " + std::to_string(goal.y));
+}
+
+SimRobotStep SimulatedRobot::step() {
+  const SimRobotStep step = robot_.step(command_);
+  clock_.advance();
+  return step;
+}
+
+cv::Mat SimulatedRobot::render_frame() const {
+  std::vector<ColumnSpan> spans;
+  const CameraView v = camera_->render_view(robot_.pose(), spans);
+  return vlpg::render_frame(v, spans, *world_);
+}
+
+}  // namespace vlpg

@@ -1,0 +1,82 @@
+#ifndef VLPG_CORE_SIM_SIMULATED_ROBOT_H_
+#define VLPG_CORE_SIM_SIMULATED_ROBOT_H_
+
+#include <cstdint>
+#include <memory>
+#include <opencv2/core.hpp>
+#include <optional>
+#include <string_view>
+
+#include "core/geometry/camera_model.h"
+#include "core/geometry/pose2.h"
+#include "core/nav/robot.h"
+#include "core/planning/unicycle_limits.h"
+#include "core/sim/column_camera.h"
+#include "core/sim/sim_clock.h"
+#include "core/sim/sim_detector.h"
+#include "core/sim/sim_robot.h"
+#include "core/sim/sim_robot_options.h"
+#include "core/sim/world.h"
+
+namespace vlpg {
+
+struct SimulatedRobotOptions {
+  UnicycleLimits limits;        // Kinematics and footprint.
+  SimRobotOptions robot;        // Control period and odometry noise.
+  CameraOptions camera;         // The camera whose frames the detector sees.
+  SimDetectorOptions detector;  // The simulated open-vocabulary detector.
+  // Where the robot believes it starts relative to where it is (localization error at the
+  // start): the estimate is initial_estimate_error composed onto the odometry. Identity: none.
+  Pose2 initial_estimate_error;
+  std::uint64_t detector_seed = 11;  // Frame k is detected with seed detector_seed + k.
+
+  // Throws std::invalid_argument naming the first field (or nested field) out of range.
+  void validate() const;
+};
+
+// The in-process simulated robot behind the Robot interface: the unicycle of SimRobot in a
+// World whose true map is also the map it navigates in, its column camera and the simulated
+// detector. Velocity commands only (capability cmd_vel); step() advances it by one control
+// period with the last command. Owns its World, so perturbed copies can be handed in.
+class SimulatedRobot final : public Robot {
+ public:
+  // Throws std::invalid_argument for bad options or a 'start' in collision.
+  SimulatedRobot(World world, const Pose2& start, const SimulatedRobotOptions& options);
+
+  RobotCapabilities capabilities() const override { return {false, true}; }
+  double now_s() const override { return clock_.now_s(); }
+  UnicycleState state() const override;
+  const OccupancyGrid& occupancy() const override { return world_->map; }
+  std::uint64_t occupancy_version() const override { return 1; }
+  RobotObservation observe(std::string_view object_phrase) override;
+  void command_velocity(const UnicycleCommand& command) override { command_ = command; }
+  // Throws std::logic_error: the simulated robot has no navigation stack of its own.
+  void navigate_to(const Pose2& goal) override;
+  NavigationStatus navigation_status() const override { return NavigationStatus::kIdle; }
+  void stop() override { command_ = {}; }
+
+  // Executes the last command for one control period.
+  SimRobotStep step();
+  const Pose2& true_pose() const { return robot_.pose(); }
+  const World& world() const { return *world_; }
+  const ColumnCamera& camera() const { return *camera_; }
+  // The camera view from the true pose, and the frame painted from it.
+  CameraView view() const { return camera_->render_view(robot_.pose()); }
+  cv::Mat render_frame() const;
+  std::int64_t collisions() const { return robot_.collisions(); }
+  double control_period_s() const { return clock_.period_s(); }
+
+ private:
+  SimulatedRobotOptions options_;
+  std::unique_ptr<const World> world_;  // On the heap: the camera keeps a reference.
+  std::unique_ptr<const ColumnCamera> camera_;
+  SimDetector detector_;
+  SimRobot robot_;
+  SimClock clock_;
+  UnicycleCommand command_;
+  std::uint64_t frames_ = 0;
+};
+
+}  // namespace vlpg
+
+#endif  // VLPG_CORE_SIM_SIMULATED_ROBOT_H_

@@ -1,0 +1,157 @@
+// The mission controller closed loop (paper Fig. 1-a) in the shipped two-bedroom house with the
+// simulated robot: a VLPG from a lattice survey, then missions that must find and centre their
+// object, cancel, time out, and report every transition as an event.
+
+#include "core/nav/mission_controller.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/eval/ground_truth.h"
+#include "core/geometry/angle.h"
+#include "core/sim/column_camera.h"
+#include "core/sim/lattice_survey.h"
+#include "core/sim/sim_encoder.h"
+#include "core/sim/simulated_robot.h"
+#include "server/world_json.h"
+
+namespace vlpg {
+namespace {
+
+const Pose2 kStart{1.5, 6.2, 0.0};  // The default world's evaluation start.
+
+struct House {
+  World world = server::load_world(VLPG_SOURCE_DIR "/server/worlds/two_bedroom_house");
+  SimEncoder encoder{world.objects, SimEncoderOptions{}};
+  PoseGraph graph{[this] {
+    PoseGraphOptions o;
+    o.encoder_id = encoder.id();
+    o.dim = encoder.dim();
+    return o;
+  }()};
+
+  House() {
+    const ColumnCamera camera(world, CameraOptions{});
+    std::uint64_t k = 0;
+    for (const Pose2& p : lattice_survey(world.map, {})) {
+      const std::vector<float> e = encoder.encode_view(camera.render_view(p), world, ++k);
+      graph.insert_if_novel({static_cast<double>(k), p, e});
+    }
+  }
+};
+
+class MissionControllerTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { house_ = new House(); }
+  static void TearDownTestSuite() {
+    delete house_;
+    house_ = nullptr;
+  }
+
+  struct Run {
+    MissionResult result;
+    std::vector<MissionEvent> events;
+    Pose2 true_pose;
+    GroundTruthScore truth;
+    bool robot_at_rest = false;
+  };
+
+  // Runs a mission for 'object' to its end (or 'cancel_after' ticks, then cancel()).
+  static Run run(const std::string& object, const MissionOptions& options, int cancel_after = -1) {
+    SimulatedRobot robot(house_->world, kStart, SimulatedRobotOptions{});
+    Run r;
+    MissionController controller({&house_->graph, &house_->world.map, &house_->encoder}, robot,
+                                 object, options,
+                                 [&r](const MissionEvent& e) { r.events.push_back(e); });
+    controller.start();
+    for (int tick = 0; controller.tick(); ++tick) {
+      if (tick == cancel_after) controller.cancel("cancelled by the test");
+      robot.step();
+    }
+    robot.step();  // One more period with whatever the end commanded.
+    r.result = controller.result();
+    r.true_pose = robot.true_pose();
+    r.robot_at_rest =
+        std::abs(robot.state().v_mps) < 1e-9 && std::abs(robot.state().w_radps) < 1e-9;
+    r.truth = score_end_pose(house_->world, robot.camera(), robot.true_pose(), object);
+    return r;
+  }
+
+  static House* house_;
+};
+
+House* MissionControllerTest::house_ = nullptr;
+
+TEST_F(MissionControllerTest, FindsAndCentresTheTelevision) {
+  const Run r = run("television", MissionOptions{});
+  EXPECT_EQ(r.result.state, MissionState::kSucceeded) << r.result.reason;
+  EXPECT_TRUE(r.truth.success);
+  EXPECT_LT(r.truth.angular_error_deg, 10.0);
+  ASSERT_TRUE(r.result.detection.has_value());
+  const double u = 0.5 * (r.result.detection->u_min + r.result.detection->u_max + 1);
+  EXPECT_LT(std::abs(u - 320.0), MissionOptions{}.centred_px + 5.0);
+  EXPECT_TRUE(r.robot_at_rest);
+  EXPECT_LT(r.result.duration_s, 120.0);
+}
+
+TEST_F(MissionControllerTest, EventsAreOrderedAndNameEveryPhase) {
+  const Run r = run("oven", MissionOptions{});
+  ASSERT_GE(r.events.size(), 4u);
+  EXPECT_EQ(r.events.front().type, "accepted");
+  for (std::size_t i = 1; i < r.events.size(); ++i) {
+    EXPECT_EQ(r.events[i].index, r.events[i - 1].index + 1);
+    EXPECT_GE(r.events[i].stamp_s, r.events[i - 1].stamp_s);
+  }
+  bool navigated_with_path = false;
+  for (const MissionEvent& e : r.events) {
+    if (e.type == "phase" && e.phase == MissionPhase::kNavigate) {
+      navigated_with_path = e.goal.has_value() && e.path.size() >= 2;
+    }
+  }
+  EXPECT_TRUE(navigated_with_path);
+  EXPECT_EQ(r.events.back().type, std::string(to_string(r.result.state)));
+}
+
+TEST_F(MissionControllerTest, CancelStopsTheRobotAtOnce) {
+  const Run r = run("oven", MissionOptions{}, 30);
+  EXPECT_EQ(r.result.state, MissionState::kCanceled);
+  EXPECT_EQ(r.result.failure, MissionFailure::kCanceled);
+  EXPECT_EQ(r.result.reason, "cancelled by the test");
+  EXPECT_NEAR(r.result.duration_s, 3.1, 0.11);
+  EXPECT_EQ(r.events.back().type, "canceled");
+}
+
+TEST_F(MissionControllerTest, TimesOutAfterItsDuration) {
+  MissionOptions options;
+  options.max_duration_s = 2.0;
+  const Run r = run("oven", options);
+  EXPECT_EQ(r.result.state, MissionState::kAborted);
+  EXPECT_EQ(r.result.failure, MissionFailure::kTimeout);
+  EXPECT_NEAR(r.result.duration_s, 2.0, 0.11);
+}
+
+TEST_F(MissionControllerTest, WithoutAGraphItAbortsWithAReason) {
+  SimulatedRobot robot(house_->world, kStart, SimulatedRobotOptions{});
+  const PoseGraph empty(house_->graph.options());
+  MissionController controller({&empty, &house_->world.map, &house_->encoder}, robot, "oven",
+                               MissionOptions{});
+  controller.start();
+  EXPECT_FALSE(controller.tick());
+  EXPECT_EQ(controller.result().failure, MissionFailure::kNoGraph);
+}
+
+TEST_F(MissionControllerTest, RejectsBadOptionsAndEmptyPhrases) {
+  SimulatedRobot robot(house_->world, kStart, SimulatedRobotOptions{});
+  MissionOptions bad;
+  bad.confirm_detections = 0;
+  const MissionContext context{&house_->graph, &house_->world.map, &house_->encoder};
+  EXPECT_THROW(MissionController(context, robot, "oven", bad), std::invalid_argument);
+  EXPECT_THROW(MissionController(context, robot, "", MissionOptions{}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace vlpg
