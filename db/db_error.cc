@@ -28,6 +28,8 @@ const char* to_string(DbErrorCode code) {
       return "kUnknownGraph";
     case DbErrorCode::kUnknownNode:
       return "kUnknownNode";
+    case DbErrorCode::kUnknownMission:
+      return "kUnknownMission";
     case DbErrorCode::kDuplicateNode:
       return "kDuplicateNode";
     case DbErrorCode::kInvalidMap:

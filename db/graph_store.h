@@ -82,6 +82,9 @@ class GraphStore {
 
   // wal_checkpoint(TRUNCATE) on the writer; false when a reader kept it from completing.
   bool checkpoint() { return db_.checkpoint(); }
+  // The file's single write connection, for the other stores of the file (MissionStore): every
+  // write and checkpoint goes through it (NOTES.md: SQLite 3.40's WAL-reset bug).
+  Database& writer() { return db_; }
 
  private:
   explicit GraphStore(Database db) : db_(std::move(db)) {}

@@ -9,9 +9,9 @@
 namespace vlpg {
 namespace {
 
-// Schema v1: the visual-language pose graph and maps. Missions and their events arrive in
-// a later migration. Nodes repeat their graph's encoder_id and dim, and a composite foreign
-// key keeps them equal to the graph's, so a row always says which space its blob is in.
+// Schema v1: the visual-language pose graph and maps. Nodes repeat their graph's encoder_id and
+// dim, and a composite foreign key keeps them equal to the graph's, so a row always says which
+// space its blob is in.
 constexpr std::string_view kSchemaV1 = R"sql(
 CREATE TABLE sites (
   id INTEGER PRIMARY KEY,
@@ -74,8 +74,36 @@ CREATE TABLE maps (
 );
 )sql";
 
-constexpr std::array<Migration, 1> kMigrations = {{
+// Schema v2: missions and their events. 'seq' is one counter over every event of the file
+// (AUTOINCREMENT never reuses a value, even after deletes), so a client that missed events
+// resyncs with "everything after seq N". A mission's last fields fill in when it ends.
+constexpr std::string_view kSchemaV2 = R"sql(
+CREATE TABLE missions (
+  id INTEGER PRIMARY KEY AUTOINCREMENT,
+  site_id INTEGER NOT NULL REFERENCES sites(id),
+  text TEXT NOT NULL,
+  object TEXT NOT NULL CHECK (length(object) > 0),
+  state TEXT NOT NULL CHECK (state IN ('accepted', 'executing', 'canceling', 'succeeded',
+                                       'canceled', 'aborted')),
+  reason TEXT NOT NULL DEFAULT '',
+  created_at TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ', 'now')),
+  updated_at TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ', 'now')),
+  result TEXT NOT NULL DEFAULT '{}'
+);
+CREATE INDEX missions_state ON missions(state);
+CREATE TABLE mission_events (
+  seq INTEGER PRIMARY KEY AUTOINCREMENT,
+  mission_id INTEGER NOT NULL REFERENCES missions(id),
+  stamp REAL NOT NULL,
+  type TEXT NOT NULL CHECK (length(type) > 0),
+  payload TEXT NOT NULL DEFAULT '{}'
+);
+CREATE INDEX mission_events_mission ON mission_events(mission_id, seq);
+)sql";
+
+constexpr std::array<Migration, 2> kMigrations = {{
     {1, "pose graph: sites, encoders, graphs, nodes, edges, maps", kSchemaV1},
+    {2, "missions and mission events", kSchemaV2},
 }};
 
 constexpr std::string_view kCreateVersionTable = R"sql(

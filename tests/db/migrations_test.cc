@@ -26,21 +26,44 @@ int table_count(Database& db) {
 TEST(MigrationsTest, VersionsAreOrderedWithoutGaps) {
   int expected = 1;
   for (const Migration& step : migrations()) EXPECT_EQ(step.version, expected++);
-  EXPECT_EQ(latest_schema_version(), 1);
+  EXPECT_EQ(latest_schema_version(), 2);
 }
 
-TEST(MigrationsTest, FreshOpenMigratesToVersionOne) {
+TEST(MigrationsTest, FreshOpenMigratesToTheLatestVersion) {
   TempDir dir;
   const auto path = dir.file("nested/folder/vlpg.db");
   { GraphStore::open(path, testing::quiet()); }
   Database db(path, quiet_writer());
-  EXPECT_EQ(schema_version(db), 1);
-  for (const char* table : {"sites", "encoders", "graphs", "nodes", "edges", "maps"}) {
+  EXPECT_EQ(schema_version(db), 2);
+  for (const char* table :
+       {"sites", "encoders", "graphs", "nodes", "edges", "maps", "missions", "mission_events"}) {
     Statement query = db.prepare("SELECT 1 FROM sqlite_master WHERE type = 'table' AND name = ?1");
     EXPECT_TRUE(query.bind(1, table).step()) << table;
   }
+}
+
+TEST(MigrationsTest, AVersionOneFileGainsTheMissionTablesAndKeepsItsGraph) {
+  TempDir dir;
+  const auto path = dir.file("vlpg.db");
+  {
+    GraphStore store = GraphStore::open(path, testing::quiet());
+    store.register_encoder("enc", 4, "test");
+    store.ensure_site("home");
+  }
+  {  // Turn the file back into what a version-1 build wrote.
+    Database db(path, quiet_writer());
+    db.exec("DROP TABLE mission_events; DROP TABLE missions; "
+            "DELETE FROM schema_version WHERE version = 2;");
+    EXPECT_EQ(schema_version(db), 1);
+  }
+  { GraphStore::open(path, testing::quiet()); }
+  Database db(path, quiet_writer());
+  EXPECT_EQ(schema_version(db), 2);
   Statement missions = db.prepare("SELECT 1 FROM sqlite_master WHERE name = 'missions'");
-  EXPECT_FALSE(missions.step()) << "missions arrive in a later migration";
+  EXPECT_TRUE(missions.step());
+  Statement sites = db.prepare("SELECT COUNT(*) FROM sites WHERE name = 'home'");
+  ASSERT_TRUE(sites.step());
+  EXPECT_EQ(sites.column_int64(0), 1);
 }
 
 TEST(MigrationsTest, ReopenIsIdempotent) {
@@ -60,11 +83,11 @@ TEST(MigrationsTest, ReopenIsIdempotent) {
   {
     Database db(path, quiet_writer());
     migrate(db);  // Directly, too: nothing pending, nothing done.
-    EXPECT_EQ(schema_version(db), 1);
+    EXPECT_EQ(schema_version(db), 2);
     EXPECT_EQ(table_count(db), tables_after_first);
     Statement rows = db.prepare("SELECT COUNT(*) FROM schema_version");
     rows.step();
-    EXPECT_EQ(rows.column_int64(0), 1);
+    EXPECT_EQ(rows.column_int64(0), 2);
   }
   GraphStore store = GraphStore::open(path, testing::quiet());
   EXPECT_EQ(store.ensure_site("home").value, 1) << "data survived the reopen";

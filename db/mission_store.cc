@@ -1,0 +1,141 @@
+#include "db/mission_store.h"
+
+#include "db/db_error.h"
+#include "db/statement.h"
+#include "db/transaction.h"
+
+namespace vlpg {
+namespace {
+
+constexpr std::string_view kNow = "strftime('%Y-%m-%dT%H:%M:%fZ', 'now')";
+constexpr std::string_view kMissionColumns =
+    "id, site_id, text, object, state, reason, created_at, updated_at, result";
+
+MissionRow read_mission(const Statement& q) {
+  MissionRow row;
+  row.id = q.column_int64(0);
+  row.site = SiteId{q.column_int64(1)};
+  row.text = q.column_text(2);
+  row.object = q.column_text(3);
+  row.state = q.column_text(4);
+  row.reason = q.column_text(5);
+  row.created_at = q.column_text(6);
+  row.updated_at = q.column_text(7);
+  row.result = q.column_text(8);
+  return row;
+}
+
+std::int64_t insert_event(Database& db, std::int64_t mission, double stamp_s, std::string_view type,
+                          std::string_view payload) {
+  db.prepare("INSERT INTO mission_events(mission_id, stamp, type, payload) VALUES (?1, ?2, ?3, ?4)")
+      .bind(1, mission)
+      .bind(2, stamp_s)
+      .bind(3, type)
+      .bind(4, payload)
+      .run();
+  return db.last_insert_rowid();
+}
+
+}  // namespace
+
+std::int64_t MissionStore::create(SiteId site, std::string_view text, std::string_view object,
+                                  std::string_view state, double stamp_s,
+                                  std::string_view event_payload) {
+  Database& db = store_.writer();
+  Transaction transaction(db);
+  Statement exists = db.prepare("SELECT 1 FROM sites WHERE id = ?1");
+  if (!exists.bind(1, site.value).step()) {
+    throw DbError(DbErrorCode::kUnknownSite, "no site " + std::to_string(site.value));
+  }
+  db.prepare("INSERT INTO missions(site_id, text, object, state) VALUES (?1, ?2, ?3, ?4)")
+      .bind(1, site.value)
+      .bind(2, text)
+      .bind(3, object)
+      .bind(4, state)
+      .run();
+  const std::int64_t id = db.last_insert_rowid();
+  insert_event(db, id, stamp_s, state, event_payload);
+  transaction.commit();
+  return id;
+}
+
+std::int64_t MissionStore::append_event(std::int64_t mission, double stamp_s, std::string_view type,
+                                        std::string_view payload,
+                                        std::optional<std::string_view> state,
+                                        std::string_view reason, std::string_view result) {
+  Database& db = store_.writer();
+  Transaction transaction(db);
+  Statement exists = db.prepare("SELECT 1 FROM missions WHERE id = ?1");
+  if (!exists.bind(1, mission).step()) {
+    throw DbError(DbErrorCode::kUnknownMission, "no mission " + std::to_string(mission));
+  }
+  const std::int64_t seq = insert_event(db, mission, stamp_s, type, payload);
+  if (state) {
+    db.prepare(
+          "UPDATE missions SET state = ?2, reason = ?3, result = CASE WHEN ?4 = '' THEN "
+          "result ELSE ?4 END, updated_at = " +
+          std::string(kNow) + " WHERE id = ?1")
+        .bind(1, mission)
+        .bind(2, *state)
+        .bind(3, reason)
+        .bind(4, result)
+        .run();
+  }
+  transaction.commit();
+  return seq;
+}
+
+std::optional<MissionRow> MissionStore::get(std::int64_t mission) {
+  Statement q = store_.writer().prepare("SELECT " + std::string(kMissionColumns) +
+                                        " FROM missions WHERE id = ?1");
+  if (!q.bind(1, mission).step()) return std::nullopt;
+  return read_mission(q);
+}
+
+std::vector<MissionRow> MissionStore::list(std::optional<std::string_view> state, int limit,
+                                           std::int64_t before_id) {
+  Statement q = store_.writer().prepare(
+      "SELECT " + std::string(kMissionColumns) +
+      " FROM missions WHERE (?1 = '' OR state = ?1) AND (?2 = 0 OR id < ?2) ORDER BY id DESC "
+      "LIMIT ?3");
+  q.bind(1, state.value_or("")).bind(2, before_id).bind(3, limit);
+  std::vector<MissionRow> rows;
+  while (q.step()) rows.push_back(read_mission(q));
+  return rows;
+}
+
+std::vector<MissionEventRow> MissionStore::events_after(std::int64_t after_seq,
+                                                        std::optional<std::int64_t> mission,
+                                                        int limit) {
+  Statement q = store_.writer().prepare(
+      "SELECT seq, mission_id, stamp, type, payload FROM mission_events WHERE seq > ?1 AND "
+      "(?2 = 0 OR mission_id = ?2) ORDER BY seq LIMIT ?3");
+  q.bind(1, after_seq).bind(2, mission.value_or(0)).bind(3, limit);
+  std::vector<MissionEventRow> rows;
+  while (q.step()) {
+    rows.push_back({q.column_int64(0), q.column_int64(1), q.column_double(2), q.column_text(3),
+                    q.column_text(4)});
+  }
+  return rows;
+}
+
+std::int64_t MissionStore::last_seq() {
+  Statement q = store_.writer().prepare("SELECT COALESCE(MAX(seq), 0) FROM mission_events");
+  q.step();
+  return q.column_int64(0);
+}
+
+int MissionStore::abort_unfinished(std::string_view reason, double stamp_s,
+                                   std::string_view payload) {
+  std::vector<std::int64_t> open;
+  {
+    Statement q = store_.writer().prepare(
+        "SELECT id FROM missions WHERE state IN ('accepted', 'executing', 'canceling')");
+    while (q.step()) open.push_back(q.column_int64(0));
+  }
+  for (const std::int64_t id : open)
+    append_event(id, stamp_s, "aborted", payload, "aborted", reason);
+  return static_cast<int>(open.size());
+}
+
+}  // namespace vlpg
