@@ -27,7 +27,6 @@ constexpr double kStartClearanceRadii = 2.0;  // A start needs this many robot r
 constexpr double kStartSearchRadiusM = 3.0;   // How far a start may move to find it, m.
 constexpr double kNodeTickLengthM = 0.15;     // Length of a node's heading tick in the PNG, m.
 
-
 cv::Point to_pixel(const OccupancyGrid& map, const Eigen::Vector2d& p, int scale) {
   const Eigen::Vector2d g = map.world_to_grid(p) * scale;
   return {static_cast<int>(std::lround(g.x())),

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/eval/sae.h"
+#include "core/geometry/angle.h"
 #include "core/graph/viewpoint_query.h"
 #include "core/nav/exploration.h"
 #include "core/nav/mission_controller.h"
@@ -83,7 +84,7 @@ EpisodeRunner::EpisodeRunner(const World& world, std::string world_name, const P
 SimulatedRobotOptions EpisodeRunner::robot_options(const Scenario& scenario,
                                                    std::uint64_t seed) const {
   SimulatedRobotOptions o = options_.robot;
-  o.initial_estimate_error = scenario.start_estimate_error;
+  o.estimate_offset = scenario.estimate_offset;
   o.robot.odometry_v_sigma = scenario.odometry_relative_sigma;
   o.robot.odometry_w_sigma = scenario.odometry_relative_sigma;
   o.robot.odometry_xy_sigma_m = scenario.odometry_xy_sigma_m;
@@ -224,7 +225,8 @@ EpisodeRunner::Outcome EpisodeRunner::run_frontier(const EpisodeSpec& spec,
 
   SimulatedRobotOptions after = ro;
   // The odometry restarts at the true pose; keep the estimate where exploration left it.
-  after.initial_estimate_error = estimated.compose(out.final_pose.inverse());
+  after.estimate_offset = {estimated.x - out.final_pose.x, estimated.y - out.final_pose.y,
+                           angle_difference(out.final_pose.theta, estimated.theta)};
   MissionOptions m = mission;
   m.max_duration_s = std::max(1e-3, mission.max_duration_s - explored.sim_time_s);
   SimulatedRobot robot(scenario.world, out.final_pose, after);
@@ -232,6 +234,7 @@ EpisodeRunner::Outcome EpisodeRunner::run_frontier(const EpisodeSpec& spec,
   controller.start_with_viewpoint(approach);
   drive(controller, robot, out.trajectory, out.path_length_m);
   out.mission = controller.result();
+  out.mission.clusters_tried = 0;  // The approach viewpoint came from the detector, not the VLPG.
   out.sim_time_s += robot.now_s();
   out.final_pose = robot.true_pose();
   return out;

@@ -32,12 +32,19 @@ void require(bool ok, const std::string& what) {
 
 cv::Scalar to_scalar(const cv::Vec3b& c) { return cv::Scalar(c[0], c[1], c[2]); }
 
-// The heatmap colour of p_l in [0, 1] (OpenCV's JET: blue 0, red 1).
-cv::Scalar heat_color(double p) {
-  cv::Mat1b level(1, 1, static_cast<std::uint8_t>(std::lround(std::clamp(p, 0.0, 1.0) * 255.0)));
+// The heatmap colours of p_l = k / 255 for k in 0..255 (OpenCV's JET: blue 0, red 1).
+std::vector<cv::Scalar> heat_lut() {
+  cv::Mat1b ramp(1, 256);
+  for (int k = 0; k < 256; ++k) ramp(0, k) = static_cast<std::uint8_t>(k);
   cv::Mat3b bgr;
-  cv::applyColorMap(level, bgr, cv::COLORMAP_JET);
-  return to_scalar(bgr(0, 0));
+  cv::applyColorMap(ramp, bgr, cv::COLORMAP_JET);
+  std::vector<cv::Scalar> lut;
+  for (int k = 0; k < 256; ++k) lut.push_back(to_scalar(bgr(0, k)));
+  return lut;
+}
+
+std::size_t heat_index(double p) {
+  return static_cast<std::size_t>(std::lround(std::clamp(p, 0.0, 1.0) * 255.0));
 }
 
 void draw_heatmap(MapCanvas& canvas, const ProbabilityMapSnapshot& map, double alpha) {
@@ -47,20 +54,18 @@ void draw_heatmap(MapCanvas& canvas, const ProbabilityMapSnapshot& map, double a
           "draw_episode_figure: probability map p_l does not hold width * height values");
   cv::Mat layer(canvas.image().size(), CV_8UC3, kBlack);
   cv::Mat mask(canvas.image().size(), CV_8UC1, cv::Scalar(0));
-  std::vector<cv::Scalar> lut(256);
-  for (std::size_t i = 0; i < lut.size(); ++i) lut[i] = heat_color(static_cast<double>(i) / 255.0);
+  const std::vector<cv::Scalar> lut = heat_lut();
   const double r = map.resolution_m;
   for (int j = 0; j < map.height; ++j) {
     for (int i = 0; i < map.width; ++i) {
       const auto k = static_cast<std::size_t>(j) * static_cast<std::size_t>(map.width) +
                      static_cast<std::size_t>(i);
-      const double p = std::clamp(static_cast<double>(map.p_l[k]), 0.0, 1.0);
       std::vector<cv::Point> corners;
       for (const auto& [dx, dy] : {std::pair{0, 0}, {1, 0}, {1, 1}, {0, 1}}) {
         const Eigen::Vector2d local((i + dx) * r, (j + dy) * r);
         corners.push_back(canvas.to_pixel_int(map.origin.transform_point(local)));
       }
-      cv::fillConvexPoly(layer, corners, lut[static_cast<std::size_t>(std::lround(p * 255.0))]);
+      cv::fillConvexPoly(layer, corners, lut[heat_index(map.p_l[k])]);
       cv::fillConvexPoly(mask, corners, cv::Scalar(255));
     }
   }
@@ -100,7 +105,13 @@ void draw_footprint(MapCanvas& canvas, const WorldObject& object, const Eigen::V
 void draw_objects(MapCanvas& canvas, const World& world, const EpisodeRecord& record) {
   const std::vector<std::int32_t> named =
       objects_named_by(world.objects, object_phrase_of_prompt(record.object));
-  if (named.empty()) return;
+  if (named.empty()) {  // Not in this world: only the recorded centres can be shown.
+    const cv::Scalar color = to_scalar(category_color(object_phrase_of_prompt(record.object)));
+    for (const Pose2& center : record.objects) {
+      cv::circle(canvas.image(), canvas.to_pixel_int(center.translation()), 6, color, cv::FILLED);
+    }
+    return;
+  }
   if (record.objects.empty()) {
     for (const std::int32_t i : named) {
       draw_footprint(canvas, world.objects[static_cast<std::size_t>(i)], Eigen::Vector2d::Zero());
@@ -185,9 +196,10 @@ cv::Mat draw_legend(int height, const EpisodeRecord& record, const EvalFigureOpt
   if (!record.probability_map) return panel;
   cv::putText(panel, "p_l (local search)", cv::Point(12, y + 8), kFont, s, kText, 1, cv::LINE_AA);
   const int top = y + 22;
+  const std::vector<cv::Scalar> lut = heat_lut();
   for (int k = 0; k < kLegendBarHeightPx; ++k) {
     const double p = 1.0 - static_cast<double>(k) / (kLegendBarHeightPx - 1);
-    cv::line(panel, cv::Point(12, top + k), cv::Point(36, top + k), heat_color(p));
+    cv::line(panel, cv::Point(12, top + k), cv::Point(36, top + k), lut[heat_index(p)]);
   }
   cv::rectangle(panel, cv::Point(12, top), cv::Point(36, top + kLegendBarHeightPx - 1), kBlack);
   for (const double p : {1.0, 0.5, 0.0}) {

@@ -10,14 +10,15 @@
 #include "core/geometry/pose2.h"
 #include "core/sim/camera_view.h"
 #include "core/sim/column_camera.h"
+#include "core/sim/sim_detector_options.h"
 #include "core/sim/world.h"
 
 namespace vlpg {
 
 struct GroundTruthOptions {
   // An instance counts as seen when it shows in at least this many image columns of the true
-  // end view; the simulated detector's default (SimDetectorOptions), columns, >= 1.
-  int min_visible_columns = 4;
+  // end view: by default what the simulated detector needs to see it at all, columns, >= 1.
+  int min_visible_columns = SimDetectorOptions{}.min_visible_columns;
 
   // Throws std::invalid_argument naming the first field that is out of its range.
   void validate() const;

@@ -165,12 +165,14 @@ Scenario make_scenario(const World& world, Perturbation perturbation, std::size_
       break;
     case Perturbation::kLocalizationNoise: {
       const LocalizationNoise noise{options.start_sigma_xy_m, options.start_sigma_theta_rad, seed};
-      const Pose2 noisy = add_localization_noise(Pose2{}, noise);
-      s.start_estimate_error = noisy;
+      // The robot believes it is at 'noisy' and keeps that bias (SimulatedRobotOptions).
+      const Pose2 noisy = add_localization_noise(nominal_start, noise);
+      s.estimate_offset = {noisy.x - nominal_start.x, noisy.y - nominal_start.y,
+                           angle_difference(nominal_start.theta, noisy.theta)};
       s.odometry_relative_sigma = options.odometry_relative_sigma;
       s.odometry_xy_sigma_m = options.odometry_xy_sigma_m;
       s.odometry_theta_sigma_rad = options.odometry_theta_sigma_rad;
-      s.note = "start estimate off by " + std::to_string(noisy.translation().norm()) + " m";
+      s.note = "start estimate off by " + std::to_string(distance(noisy, nominal_start)) + " m";
       break;
     }
     case Perturbation::kRandomStart:

@@ -40,9 +40,9 @@ struct ScenarioOptions {
 
 // One episode's world as the robot finds it.
 struct Scenario {
-  World world;                           // The perturbed world.
-  Pose2 start;                           // True start pose.
-  Pose2 start_estimate_error;            // Composed onto the odometry estimate (identity: none).
+  World world;            // The perturbed world.
+  Pose2 start;            // True start pose.
+  Pose2 estimate_offset;  // Localization bias, see SimulatedRobotOptions::estimate_offset.
   double odometry_relative_sigma = 0.0;  // SimRobotOptions noise, see ScenarioOptions.
   double odometry_xy_sigma_m = 0.0;
   double odometry_theta_sigma_rad = 0.0;

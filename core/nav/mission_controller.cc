@@ -157,9 +157,17 @@ void MissionController::tick_navigate(const UnicycleState& state, const RobotObs
     best_goal_distance_m_ = to_goal;
     best_goal_time_s_ = now;
   } else if (now - best_goal_time_s_ > options_.stuck_timeout_s) {
-    emit("stuck", "no progress towards " + format_pose(*goal_) + "; giving the viewpoint up");
-    handle_miss(state.pose);
-    return;
+    if (stuck_replans_ < options_.stuck_replans && plan_path(state.pose)) {
+      ++stuck_replans_;
+      best_goal_time_s_ = now;
+      emit("stuck", "no progress towards " + format_pose(*goal_) + "; planned a new path");
+    } else {
+      emit("stuck", "no progress towards " + format_pose(*goal_) + "; giving the viewpoint up");
+      handle_miss(state.pose);
+      return;
+    }
+  } else if (now >= next_replan_s_) {
+    plan_path(state.pose);  // Keeps the last path when the new plan fails.
   }
   robot_.command_velocity(rotate_towards(state.pose,
                                          follower_->progress().lookahead().translation(),
@@ -277,16 +285,9 @@ bool MissionController::drive_to(const Pose2& goal, const std::string& why) {
   goal_ = goal;
   path_.clear();
   if (robot_.capabilities().cmd_vel) {
-    refresh_maps();
-    const std::optional<Pose2> from = planning_start(robot);
-    if (!from) return false;
-    try {
-      Path path = plan_theta_star(*costmap_, *from, goal, options_.global_planner);
-      path.waypoints.front() = robot;
-      path_ = path.waypoints;
-      follower_.emplace(std::move(path.waypoints), options_.follower);
-    } catch (const PlannerError& e) {
-      emit("unreachable", why + " " + format_pose(goal) + " is unreachable: " + e.what());
+    follower_.reset();
+    if (!plan_path(robot)) {
+      emit("unreachable", why + " " + format_pose(goal) + " is unreachable: " + plan_error_);
       return false;
     }
   } else {
@@ -294,8 +295,37 @@ bool MissionController::drive_to(const Pose2& goal, const std::string& why) {
   }
   best_goal_distance_m_ = distance(robot, goal);
   best_goal_time_s_ = robot_.now_s();
+  stuck_replans_ = 0;
   set_phase(MissionPhase::kNavigate, "driving to the " + why + " " + format_pose(goal));
   return true;
+}
+
+bool MissionController::plan_path(const Pose2& robot) {
+  refresh_maps();
+  next_replan_s_ = robot_.now_s() + options_.replan_period_s;
+  const std::optional<Pose2> from = nearest_free(robot);
+  if (!from) {
+    plan_error_ = "no free cell near the robot";
+    return false;
+  }
+  // A viewpoint inside the planning margin is moved to the nearest free cell; the follower
+  // still ends at the goal itself, where the local planner's own collision test decides.
+  const std::optional<Pose2> to = nearest_free(*goal_);
+  if (!to) {
+    plan_error_ = "no free cell near the goal";
+    return false;
+  }
+  try {
+    Path path = plan_theta_star(*costmap_, *from, *to, options_.global_planner);
+    path.waypoints.back() = *goal_;
+    path.waypoints.front() = robot;
+    path_ = path.waypoints;
+    follower_.emplace(std::move(path.waypoints), options_.follower);
+    return true;
+  } catch (const PlannerError& e) {
+    plan_error_ = e.what();
+    return false;
+  }
 }
 
 void MissionController::refresh_maps() {
@@ -305,12 +335,12 @@ void MissionController::refresh_maps() {
   field_options.unknown_is_obstacle = true;
   field_.emplace(robot_.occupancy(), field_options);
   CostmapOptions costmap = options_.costmap;
-  costmap.robot_radius_m = options_.follower.planner.limits.radius_m;
+  costmap.robot_radius_m = options_.follower.planner.limits.radius_m + options_.planning_margin_m;
   costmap_.emplace(robot_.occupancy(), *field_, costmap);
   map_version_ = version;
 }
 
-std::optional<Pose2> MissionController::planning_start(const Pose2& robot) const {
+std::optional<Pose2> MissionController::nearest_free(const Pose2& robot) const {
   const std::optional<CellIndex> cell = costmap_->world_to_cell(robot.translation());
   if (!cell) return std::nullopt;
   if (!costmap_->is_lethal(*cell)) return robot;

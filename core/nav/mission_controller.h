@@ -70,8 +70,12 @@ class MissionController {
   void handle_miss(const Pose2& pose_seen);
   bool try_next_cluster();
   bool drive_to(const Pose2& goal, const std::string& why);
+  // Theta* from 'robot' to the goal; on success the follower takes the new path.
+  bool plan_path(const Pose2& robot);
   void refresh_maps();
-  std::optional<Pose2> planning_start(const Pose2& robot) const;
+  // 'pose' when its cell is not lethal, else the nearest cell within start_search_radius_m
+  // that is not (heading kept); nullopt when none is.
+  std::optional<Pose2> nearest_free(const Pose2& pose) const;
   bool confirmed() const { return consecutive_ >= options_.confirm_detections; }
   void finish(MissionState state, MissionFailure failure, const std::string& reason);
   void emit(const std::string& type, const std::string& message);
@@ -99,6 +103,9 @@ class MissionController {
   std::optional<WaypointFollower> follower_;
   double best_goal_distance_m_ = 0.0;
   double best_goal_time_s_ = 0.0;
+  double next_replan_s_ = 0.0;
+  int stuck_replans_ = 0;
+  std::string plan_error_;
 
   int consecutive_ = 0;
   std::optional<Detection> last_detection_;

@@ -45,8 +45,12 @@ void MissionOptions::validate() const {
   require_positive(center_timeout_s, "center_timeout_s");
   require_positive(lost_timeout_s, "lost_timeout_s");
   require_positive(stuck_timeout_s, "stuck_timeout_s");
+  require(stuck_replans >= 0, "stuck_replans", stuck_replans, ">= 0");
+  require_positive(replan_period_s, "replan_period_s");
   require(std::isfinite(start_search_radius_m) && start_search_radius_m >= 0.0,
           "start_search_radius_m", start_search_radius_m, ">= 0");
+  require(std::isfinite(planning_margin_m) && planning_margin_m >= 0.0, "planning_margin_m",
+          planning_margin_m, ">= 0");
   camera.validate();
   query.validate();
   centering_term.validate();

@@ -24,18 +24,23 @@ struct MissionOptions {
 
   // An episode fails after 5 simulated minutes (paper Sec. V-C), s, > 0.
   double max_duration_s = 300.0;
-  double look_dwell_s = 1.0;           // At a viewpoint, how long to wait for a detection, s, >= 0.
-  int confirm_detections = 3;          // Consecutive detections that make the object found, >= 1.
-  double min_detection_score = 0.5;    // Weaker boxes are ignored, in [0, 1].
-  double centering_engage_m = 3.0;     // Centering starts this near the goal once found, m, > 0.
-  double centred_px = 20.0;            // |u - W/2| below this is centred, px, > 0.
-  double settle_speed_mps = 0.05;      // ... at rest below this speed, m/s, > 0.
-  double settle_turn_radps = 0.1;      // ... and this turn rate, rad/s, > 0.
-  int settle_cycles = 5;               // ... for this many cycles in a row: success, >= 1.
-  double center_timeout_s = 30.0;      // Centering ends (success if in view) after this, s, > 0.
-  double lost_timeout_s = 2.0;         // No box for this long while centering: look again, s, > 0.
-  double stuck_timeout_s = 15.0;       // A goal not 0.25 m closer for this long is missed, s, > 0.
+  double look_dwell_s = 1.0;         // At a viewpoint, how long to wait for a detection, s, >= 0.
+  int confirm_detections = 3;        // Consecutive detections that make the object found, >= 1.
+  double min_detection_score = 0.5;  // Weaker boxes are ignored, in [0, 1].
+  double centering_engage_m = 3.0;   // Centering starts this near the goal once found, m, > 0.
+  double centred_px = 20.0;          // |u - W/2| below this is centred, px, > 0.
+  double settle_speed_mps = 0.05;    // ... at rest below this speed, m/s, > 0.
+  double settle_turn_radps = 0.1;    // ... and this turn rate, rad/s, > 0.
+  int settle_cycles = 5;             // ... for this many cycles in a row: success, >= 1.
+  double center_timeout_s = 30.0;    // Centering ends (success if in view) after this, s, > 0.
+  double lost_timeout_s = 2.0;       // No box for this long while centering: look again, s, > 0.
+  double stuck_timeout_s = 10.0;     // A goal not 0.25 m closer for this long: replan, s, > 0.
+  int stuck_replans = 2;             // New paths tried when stuck before the goal is missed, >= 0.
+  double replan_period_s = 3.0;      // Theta* re-run to the current goal this often, s, > 0.
   double start_search_radius_m = 0.5;  // Plans start from a free cell this near when needed, m.
+  // Theta*'s lethal radius is the robot's plus this, m, >= 0: gaps the local planner would only
+  // squeeze through under its collision probability are planned around instead.
+  double planning_margin_m = 0.1;
 
   CameraOptions camera;                   // The robot's camera (centering, pixel errors).
   ViewpointQueryOptions query;            // Initial viewpoint (Sec. III-B).

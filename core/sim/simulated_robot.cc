@@ -3,6 +3,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "core/geometry/angle.h"
 #include "core/sim/frame_renderer.h"
 
 namespace vlpg {
@@ -12,8 +13,8 @@ void SimulatedRobotOptions::validate() const {
   robot.validate();
   camera.validate();
   detector.validate();
-  if (!initial_estimate_error.is_finite()) {
-    throw std::invalid_argument("SimulatedRobotOptions.initial_estimate_error must be finite");
+  if (!estimate_offset.is_finite()) {
+    throw std::invalid_argument("SimulatedRobotOptions.estimate_offset must be finite");
   }
 }
 
@@ -37,7 +38,10 @@ SimulatedRobot::SimulatedRobot(World world, const Pose2& start,
 
 UnicycleState SimulatedRobot::state() const {
   UnicycleState state = robot_.state();
-  state.pose = options_.initial_estimate_error.compose(robot_.estimated_pose());
+  const Pose2& odometry = robot_.estimated_pose();
+  const Pose2& offset = options_.estimate_offset;
+  state.pose = {odometry.x + offset.x, odometry.y + offset.y,
+                wrap_angle(odometry.theta + offset.theta)};
   return state;
 }
 

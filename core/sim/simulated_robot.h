@@ -25,9 +25,9 @@ struct SimulatedRobotOptions {
   SimRobotOptions robot;        // Control period and odometry noise.
   CameraOptions camera;         // The camera whose frames the detector sees.
   SimDetectorOptions detector;  // The simulated open-vocabulary detector.
-  // Where the robot believes it starts relative to where it is (localization error at the
-  // start): the estimate is initial_estimate_error composed onto the odometry. Identity: none.
-  Pose2 initial_estimate_error;
+  // A localization bias, as a map-based localizer (AMCL) with a wrong fit holds it: the
+  // estimate is the odometry plus (dx, dy, dtheta) in the map frame, component-wise. 0: none.
+  Pose2 estimate_offset;
   std::uint64_t detector_seed = 11;  // Frame k is detected with seed detector_seed + k.
 
   // Throws std::invalid_argument naming the first field (or nested field) out of range.

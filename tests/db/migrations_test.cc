@@ -52,8 +52,9 @@ TEST(MigrationsTest, AVersionOneFileGainsTheMissionTablesAndKeepsItsGraph) {
   }
   {  // Turn the file back into what a version-1 build wrote.
     Database db(path, quiet_writer());
-    db.exec("DROP TABLE mission_events; DROP TABLE missions; "
-            "DELETE FROM schema_version WHERE version = 2;");
+    db.exec(
+        "DROP TABLE mission_events; DROP TABLE missions; "
+        "DELETE FROM schema_version WHERE version = 2;");
     EXPECT_EQ(schema_version(db), 1);
   }
   { GraphStore::open(path, testing::quiet()); }

@@ -1,0 +1,127 @@
+// Closed-loop evaluation episodes in the shipped house (paper Sec. V): every method runs the same
+// perturbed scenario, the record is consistent with eq. 8, and the local search replans when
+// an occluder hides the object from the initial viewpoint.
+
+#include "core/eval/episode_runner.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "core/eval/sae.h"
+#include "core/sim/column_camera.h"
+#include "core/sim/lattice_survey.h"
+#include "server/world_json.h"
+
+namespace vlpg {
+namespace {
+
+const Pose2 kStart{1.5, 6.2, 0.0};  // The default world's evaluation start.
+
+struct House {
+  World world = server::load_world(VLPG_SOURCE_DIR "/server/worlds/two_bedroom_house");
+  SimEncoder encoder{world.objects, SimEncoderOptions{}};
+  PoseGraph graph{[this] {
+    PoseGraphOptions o;
+    o.encoder_id = encoder.id();
+    o.dim = encoder.dim();
+    return o;
+  }()};
+  EpisodeRunner runner{world, "two_bedroom_house", graph, encoder, kStart, {}};
+
+  House() {
+    const ColumnCamera camera(world, CameraOptions{});
+    std::uint64_t k = 0;
+    for (const Pose2& p : lattice_survey(world.map, {})) {
+      const std::vector<float> e = encoder.encode_view(camera.render_view(p), world, ++k);
+      graph.insert_if_novel({static_cast<double>(k), p, e});
+    }
+  }
+};
+
+class EpisodeRunnerTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { house_ = new House(); }
+  static void TearDownTestSuite() {
+    delete house_;
+    house_ = nullptr;
+  }
+  static House* house_;
+};
+
+House* EpisodeRunnerTest::house_ = nullptr;
+
+void expect_consistent(const EpisodeRecord& e) {
+  EXPECT_EQ(e.outcome == "succeeded", e.success) << e.outcome;
+  EXPECT_DOUBLE_EQ(e.sae_term, sae_term(e.success, e.angular_error_deg));
+  EXPECT_LE(e.sim_time_s, 300.0 + 0.2) << "an episode ends after 5 simulated minutes";
+  ASSERT_FALSE(e.trajectory.empty());
+  EXPECT_EQ(e.trajectory.back(), e.final_pose);
+  EXPECT_FALSE(e.objects.empty());
+  EXPECT_GE(e.path_length_m, 0.0);
+}
+
+TEST_F(EpisodeRunnerTest, VlpgNavFindsAndCentresTheTelevision) {
+  const EpisodeRecord e =
+      house_->runner.run({EvalMethod::kVlpgNav, "television", Perturbation::kNominal, 7});
+  expect_consistent(e);
+  EXPECT_TRUE(e.success) << e.outcome;
+  EXPECT_LT(e.angular_error_deg, 15.0);
+  ASSERT_TRUE(e.pixel_error_px.has_value());
+  EXPECT_LT(*e.pixel_error_px, 40.0);
+  EXPECT_EQ(e.world, "two_bedroom_house");
+  EXPECT_EQ(e.method, "vlpg_nav");
+}
+
+TEST_F(EpisodeRunnerTest, EveryMethodMeetsTheSameScenario) {
+  std::vector<EpisodeRecord> records;
+  for (EvalMethod m : {EvalMethod::kVlpg, EvalMethod::kVlpgCentering, EvalMethod::kVlpgNav}) {
+    records.push_back(house_->runner.run({m, "oven", Perturbation::kRandomStart, 3}));
+    expect_consistent(records.back());
+  }
+  for (const EpisodeRecord& e : records) {
+    EXPECT_EQ(e.start, records.front().start) << e.method;
+    EXPECT_NE(e.start, kStart) << "random_start moves the start";
+  }
+}
+
+TEST_F(EpisodeRunnerTest, AnOccluderMakesTheLocalSearchReplan) {
+  int replans = 0;
+  int vlpg_nav_successes = 0;
+  int centering_only_successes = 0;
+  for (const char* object : {"oven", "television", "beanbag"}) {
+    const EpisodeRecord nav =
+        house_->runner.run({EvalMethod::kVlpgNav, object, Perturbation::kOccluded, 5});
+    const EpisodeRecord centering =
+        house_->runner.run({EvalMethod::kVlpgCentering, object, Perturbation::kOccluded, 5});
+    expect_consistent(nav);
+    expect_consistent(centering);
+    EXPECT_EQ(centering.replans, 0) << "baseline 3 has no local search";
+    replans += nav.replans;
+    vlpg_nav_successes += nav.success ? 1 : 0;
+    centering_only_successes += centering.success ? 1 : 0;
+    if (nav.replans > 0) {
+      EXPECT_TRUE(nav.probability_map.has_value()) << object;
+    }
+  }
+  EXPECT_GT(replans, 0);
+  EXPECT_GE(vlpg_nav_successes, centering_only_successes);
+}
+
+TEST_F(EpisodeRunnerTest, FrontierBaselineExploresWithoutTheGraph) {
+  const EpisodeRecord e =
+      house_->runner.run({EvalMethod::kFrontier, "television", Perturbation::kNominal, 2});
+  expect_consistent(e);
+  EXPECT_EQ(e.clusters_tried, 0) << "baseline 1 never queries the VLPG";
+  EXPECT_GT(e.path_length_m, 0.5);
+}
+
+TEST_F(EpisodeRunnerTest, AnUnknownObjectIsAScenarioError) {
+  EXPECT_THROW(house_->runner.run({EvalMethod::kVlpgNav, "spaceship", Perturbation::kNominal, 1}),
+               ScenarioError);
+}
+
+}  // namespace
+}  // namespace vlpg
