@@ -79,6 +79,17 @@ void MissionController::start() {
   begin(std::move(r.clusters));
 }
 
+void MissionController::start_with_clusters(std::vector<ViewpointCluster> clusters) {
+  result_.state = MissionState::kExecuting;
+  set_phase(MissionPhase::kQuery, "querying the VLPG for \"" + object_ + "\"");
+  if (clusters.empty()) {
+    finish(MissionState::kAborted, MissionFailure::kNotFound,
+           "no cluster of VLPG views matches \"" + object_ + "\"");
+    return;
+  }
+  begin(std::move(clusters));
+}
+
 void MissionController::start_with_viewpoint(const Pose2& viewpoint) {
   result_.state = MissionState::kExecuting;
   ViewpointCluster only;
@@ -366,6 +377,11 @@ std::optional<Pose2> MissionController::nearest_free(const Pose2& robot) const {
 void MissionController::cancel(const std::string& reason) {
   if (done()) return;
   finish(MissionState::kCanceled, MissionFailure::kCanceled, reason);
+}
+
+void MissionController::abort(const std::string& reason) {
+  if (done()) return;
+  finish(MissionState::kAborted, MissionFailure::kInterrupted, reason);
 }
 
 void MissionController::finish(MissionState state, MissionFailure failure,

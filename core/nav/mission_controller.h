@@ -46,10 +46,16 @@ class MissionController {
   void start();
   // Skips the VLPG: drives to 'viewpoint' as the only candidate (e.g. a detection's approach).
   void start_with_viewpoint(const Pose2& viewpoint);
+  // Uses 'clusters' from a query made elsewhere (e.g. a service holding the graph under its own
+  // lock), largest first; aborts as start() does when there are none.
+  void start_with_clusters(std::vector<ViewpointCluster> clusters);
   // One control cycle: observe, decide, command the robot. Returns false once the mission ended.
   bool tick();
   // Stops the robot and ends the mission as canceled with 'reason'; no-op once it has ended.
   void cancel(const std::string& reason);
+  // Stops the robot and ends the mission as aborted (kInterrupted) with 'reason', e.g. on
+  // shutdown or when the robot link drops; no-op once it has ended.
+  void abort(const std::string& reason);
 
   MissionState state() const { return result_.state; }
   MissionPhase phase() const { return phase_; }
@@ -57,6 +63,10 @@ class MissionController {
   const MissionResult& result() const { return result_; }
   const std::string& object_phrase() const { return object_; }
   const std::vector<ViewpointCluster>& clusters() const { return clusters_; }
+  // The last confirmed-strength detection, until lost_timeout_s passes without one.
+  const std::optional<Detection>& last_detection() const { return last_detection_; }
+  // The viewpoint being driven to, if any.
+  const std::optional<Pose2>& goal() const { return goal_; }
   // The current local search's probability map, if one is running.
   const LocalSearch* local_search() const { return search_ ? &*search_ : nullptr; }
 

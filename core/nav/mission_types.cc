@@ -52,6 +52,8 @@ std::string_view to_string(MissionFailure failure) {
       return "canceled";
     case MissionFailure::kNoGraph:
       return "no_graph";
+    case MissionFailure::kInterrupted:
+      return "interrupted";
   }
   return "unknown";
 }

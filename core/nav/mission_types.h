@@ -28,7 +28,15 @@ enum class MissionPhase {
 };
 
 // Why a mission ended other than in success.
-enum class MissionFailure { kNone, kNotFound, kUnreachable, kTimeout, kCanceled, kNoGraph };
+enum class MissionFailure {
+  kNone,
+  kNotFound,
+  kUnreachable,
+  kTimeout,
+  kCanceled,
+  kNoGraph,
+  kInterrupted,  // Ended from outside: shutdown, robot disconnected.
+};
 
 std::string_view to_string(MissionState state);
 std::string_view to_string(MissionPhase phase);

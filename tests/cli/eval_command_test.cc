@@ -1,0 +1,92 @@
+// The CI-sized evaluation (issue 5): `vlpg-nav eval` explores the default house into a fresh
+// graph, runs a few episodes of two methods, shows progress and writes the report, the JSON
+// lines and the figures; bad flags are usage errors.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <random>
+#include <sstream>
+#include <string>
+
+namespace {
+
+struct CliRun {
+  int exit_code = -1;
+  std::string out;  // stdout, then stderr.
+};
+
+CliRun run_cli(const std::string& args) {
+  const std::string command = "cd " VLPG_SOURCE_DIR " && " VLPG_CLI_PATH " " + args + " 2>&1";
+  CliRun run;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return run;
+  std::array<char, 4096> buffer{};
+  std::size_t n = 0;
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.out.append(buffer.data(), n);
+  const int status = pclose(pipe);
+  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return run;
+}
+
+std::string read_file(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+class EvalCommandTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() /
+           ("vlpg_eval_test_" + std::to_string(std::random_device{}()));
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  std::filesystem::path dir_;
+};
+
+TEST_F(EvalCommandTest, ACiSizedRunWritesTablesJsonLinesAndFigures) {
+  const CliRun r = run_cli("eval --out " + dir_.string() +
+                           " --methods vlpg,vlpg_nav --objects television,oven "
+                           "--perturbations nominal,occluded --episodes 2 --jobs 2 --figures 3");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_NE(r.out.find("explore:"), std::string::npos) << "the graph is built first";
+  EXPECT_NE(r.out.find("eval: 16/16 episodes"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("SAE"), std::string::npos);
+
+  std::ifstream jsonl(dir_ / "episodes.jsonl");
+  int lines = 0;
+  for (std::string line; std::getline(jsonl, line); ++lines) {
+    const nlohmann::json e = nlohmann::json::parse(line);
+    EXPECT_TRUE(e["method"] == "vlpg" || e["method"] == "vlpg_nav");
+    EXPECT_GE(e["seed"].get<int>(), 1000) << "reports use the held-out seeds";
+    EXPECT_GE(e["sae_term"].get<double>(), 0.0);
+    EXPECT_LE(e["sae_term"].get<double>(), 1.0);
+  }
+  EXPECT_EQ(lines, 16);
+
+  const std::string report = read_file(dir_ / "report.md");
+  EXPECT_NE(report.find("Table I"), std::string::npos);
+  EXPECT_NE(report.find("Table II"), std::string::npos);
+  EXPECT_NE(report.find("| Television |"), std::string::npos);
+  EXPECT_NE(report.find("VLPG-Nav (paper)"), std::string::npos);
+  EXPECT_NE(report.find("vlpg-nav eval --out"), std::string::npos) << "the command is recorded";
+  EXPECT_GT(std::filesystem::file_size(dir_ / "figures" / "vlpg_nav.png"), 1000u);
+}
+
+TEST_F(EvalCommandTest, BadFlagsAreUsageErrors) {
+  EXPECT_EQ(run_cli("eval --methods teleport").exit_code, 2);
+  EXPECT_EQ(run_cli("eval --perturbations earthquake").exit_code, 2);
+  EXPECT_EQ(run_cli("eval --episodes 0").exit_code, 2);
+  EXPECT_EQ(run_cli("eval --frobnicate 1").exit_code, 2);
+  const CliRun help = run_cli("eval --help");
+  EXPECT_EQ(help.exit_code, 0);
+  EXPECT_NE(help.out.find("--perturbations"), std::string::npos);
+}
+
+}  // namespace
