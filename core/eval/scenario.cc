@@ -53,8 +53,8 @@ Scenario occluded(const World& world, std::size_t target, const Pose2& viewpoint
   return s;
 }
 
-Scenario displaced(const World& world, std::size_t target, const ScenarioOptions& options,
-                   std::mt19937_64& rng) {
+Scenario displaced(const World& world, std::size_t target, const Pose2& start,
+                   double robot_radius_m, const ScenarioOptions& options, std::mt19937_64& rng) {
   std::uniform_real_distribution<double> angle(-kPi, kPi);
   std::uniform_real_distribution<double> length(options.displace_min_m, options.displace_max_m);
   const WorldObject& object = world.objects[target];
@@ -66,6 +66,7 @@ Scenario displaced(const World& world, std::size_t target, const ScenarioOptions
     if (!lands_on_floor(world.map, moved, object.footprint)) continue;
     try {
       Scenario s{displace_object(world, target, offset), {}, {}, 0, 0, 0, ""};
+      if (!is_free_pose(s.world.map, start, robot_radius_m)) continue;  // Not onto the robot.
       s.note = object.name + " moved by " + std::to_string(offset.norm()) + " m";
       return s;
     } catch (const std::invalid_argument&) {
@@ -161,7 +162,7 @@ Scenario make_scenario(const World& world, Perturbation perturbation, std::size_
       s = occluded(world, target, viewpoint, options);
       break;
     case Perturbation::kDisplaced:
-      s = displaced(world, target, options, rng);
+      s = displaced(world, target, nominal_start, robot_radius_m, options, rng);
       break;
     case Perturbation::kLocalizationNoise: {
       const LocalizationNoise noise{options.start_sigma_xy_m, options.start_sigma_theta_rad, seed};
