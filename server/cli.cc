@@ -16,6 +16,7 @@
 #include "server/eval_command.h"
 #include "server/explore_command.h"
 #include "server/lattice_survey_run.h"
+#include "server/serve_command.h"
 #include "server/version.h"
 #include "server/world_json.h"
 #include "server/world_writer.h"
@@ -146,6 +147,8 @@ void query(const CliOptions& o, Session& s, std::ostream& out) {
 int run(const CliOptions& o, std::ostream& out, std::ostream& err) {
   if (o.command == "help") {
     out << cli_usage();
+    out << "  vlpg-nav serve [--config FILE] [--KEY VALUE]...  the REST/WebSocket service (serve "
+           "--help)\n";
     out << "  vlpg-nav eval [--world DIR] [--methods all|LIST] [--episodes N] ...  the paper's "
            "evaluation (eval --help)\n";
     return 0;
@@ -183,6 +186,7 @@ int run(const CliOptions& o, std::ostream& out, std::ostream& err) {
 
 int run_cli(std::span<const std::string> args, std::ostream& out, std::ostream& err) {
   try {
+    if (!args.empty() && args[0] == "serve") return run_serve(args.subspan(1), out, err);
     if (!args.empty() && args[0] == "eval") return run_eval_cli(args.subspan(1), out, err);
     return run(parse_cli(args), out, err);
   } catch (const UsageError& e) {

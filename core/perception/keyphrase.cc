@@ -58,6 +58,12 @@ constexpr std::string_view kDeterminers[] = {"the",  "my",   "a",    "an",  "our
 constexpr std::string_view kTrailing[] = {"on",    "off",  "please",  "now",  "for me",
                                           "again", "open", "running", "there"};
 
+// Words that never name an object on their own: greetings, fillers, pronouns.
+constexpr std::string_view kNotObjects[] = {
+    "hello",    "hi",         "hey",    "thanks", "thank", "you",    "ok",
+    "okay",     "yes",        "no",     "there",  "here",  "it",     "something",
+    "anything", "everything", "around", "me",     "robot", "please", "now"};
+
 std::vector<std::string> words_of(std::string_view command) {
   std::string cleaned;
   for (const char c : command) {
@@ -113,8 +119,13 @@ std::string extract_object_phrase(std::string_view command) {
     }
   }
   std::string phrase;
-  for (std::size_t i = begin; i < end; ++i) phrase += (phrase.empty() ? "" : " ") + words[i];
-  if (phrase.empty()) throw NoObjectPhrase(std::string(command));
+  bool names_something = false;
+  for (std::size_t i = begin; i < end; ++i) {
+    phrase += (phrase.empty() ? "" : " ") + words[i];
+    names_something = names_something || std::find(std::begin(kNotObjects), std::end(kNotObjects),
+                                                   words[i]) == std::end(kNotObjects);
+  }
+  if (!names_something) throw NoObjectPhrase(std::string(command));
   return phrase;
 }
 

@@ -23,7 +23,8 @@ TEST(KeyphraseTest, KeepsMultiWordObjectsAndPlainPhrases) {
 }
 
 TEST(KeyphraseTest, ACommandWithoutAnObjectIsAClearError) {
-  for (const char* command : {"", "go", "look around please", "view the", "?!"}) {
+  for (const char* command : {"", "go", "look around please", "view the", "?!", "hello there",
+                              "hi robot", "thank you", "show me something"}) {
     SCOPED_TRACE(command);
     try {
       extract_object_phrase(command);
