@@ -1,4 +1,4 @@
-# vlpg-nav: build and test in one stage, run from a slim one.
+# vlpg-nav: build in one stage, run the service from a slim one.
 # Both stages install their packages with docker/install-deps.sh, the script CI uses.
 #   docker build -f docker/Dockerfile -t vlpg-nav .
 FROM debian:12 AS build
@@ -15,9 +15,19 @@ RUN VLPG_DEPS=runtime bash /tmp/install-deps.sh && rm -rf /var/lib/apt/lists/* /
  && useradd --system --create-home --home-dir /var/lib/vlpg vlpg
 COPY --from=build /build/server/vlpg-nav /usr/local/bin/vlpg-nav
 COPY server/worlds /usr/share/vlpg-nav/worlds
+COPY web /usr/share/vlpg-nav/web
 USER vlpg
 WORKDIR /var/lib/vlpg
-# The default world ships in /usr/share/vlpg-nav/worlds; more can be mounted at /worlds (see
-# compose.yaml). The graph lives in the volume at /var/lib/vlpg.
+# The graph, missions and events live in the SQLite file on this volume. The default world ships
+# in /usr/share/vlpg-nav/worlds; more can be mounted at /worlds (see compose.yaml).
+VOLUME ["/var/lib/vlpg"]
+ENV VLPG_DB=/var/lib/vlpg/vlpg.sqlite \
+    VLPG_WORLD=/usr/share/vlpg-nav/worlds/two_bedroom_house \
+    VLPG_WEB_ROOT=/usr/share/vlpg-nav/web \
+    VLPG_PORT=8080
+EXPOSE 8080
+# The first start explores the world to build the graph (~10-20 s) before it listens.
+HEALTHCHECK --interval=10s --timeout=3s --start-period=120s --retries=3 \
+  CMD curl -fsS "http://127.0.0.1:${VLPG_PORT}/healthz" || exit 1
 ENTRYPOINT ["/usr/local/bin/vlpg-nav"]
-CMD ["demo", "--world", "/usr/share/vlpg-nav/worlds/two_bedroom_house", "--db", "/var/lib/vlpg/vlpg.db"]
+CMD ["serve"]
