@@ -15,11 +15,15 @@ packages=(
   clang-format clang-tidy
   docker-compose
   libfaiss-dev libopenblas-dev liblapack-dev
+  chromium nodejs
 )
+# npm for the dashboard's browser tests; a nodejs build that bundles npm (NodeSource) conflicts
+# with Debian's npm package, so it is asked for only when no npm is on the PATH.
+command -v npm > /dev/null || packages+=(npm)
 # Runtime-only mode for the slim Docker stage: VLPG_DEPS=runtime.
 if [[ "${VLPG_DEPS:-build}" == "runtime" ]]; then
   packages=(ca-certificates libopencv-core406 libopencv-imgproc406 libopencv-imgcodecs406
-            libnlopt-cxx0 libsqlite3-0)
+            libnlopt-cxx0 libsqlite3-0 curl)
 fi
 
 sudo_cmd=()
