@@ -61,18 +61,27 @@ std::vector<std::string> objects_of(const EvalCommandOptions& o, const World& wo
 // The VLPG of the world in 'db', explored first when the file holds none.
 PoseGraph load_or_explore(const EvalCommandOptions& o, const SimEncoder& encoder,
                           std::ostream& progress) {
+  bool explored = false;
   const auto open = [&] {
     GraphStore store = GraphStore::open(o.db);
     store.register_encoder(encoder.id(), encoder.dim(),
                            "simulated concept encoder (stand-in for CLIP, DESIGN.md)");
-    const GraphId graph =
-        store.ensure_graph(store.ensure_site(world_site_name(o.world)), encoder.id());
+    const SiteId site = store.ensure_site(world_site_name(o.world));
+    const GraphId graph = store.ensure_graph(site, encoder.id());
     PoseGraphOptions g;
     g.encoder_id = encoder.id();
     g.dim = encoder.dim();
+    // explore_into_store() saves the "explored" map last: without it the nodes are what an
+    // interrupted exploration left, and episodes on them would measure a partial graph.
+    explored = store.load_map(site, "explored").has_value();
     return store.load_graph(graph, g);
   };
   PoseGraph graph = open();
+  if (graph.size() > 0 && !explored) {
+    throw std::runtime_error("eval: " + o.db.string() + " holds " + std::to_string(graph.size()) +
+                             " nodes but no finished exploration of " + world_site_name(o.world) +
+                             " (interrupted?); delete it or pass another --db");
+  }
   if (graph.size() > 0) return graph;
   ExploreCommandOptions explore;
   explore.start = o.start;

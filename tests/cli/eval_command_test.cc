@@ -79,6 +79,17 @@ TEST_F(EvalCommandTest, ACiSizedRunWritesTablesJsonLinesAndFigures) {
   EXPECT_GT(std::filesystem::file_size(dir_ / "figures" / "vlpg_nav.png"), 1000u);
 }
 
+TEST_F(EvalCommandTest, RefusesAGraphWithoutAFinishedExploration) {
+  // A survey writes nodes but no "explored" map, like an exploration killed half-way.
+  const std::string db = (dir_ / "partial.sqlite").string();
+  ASSERT_EQ(run_cli("survey --db " + db + " --spacing 1.5").exit_code, 0);
+  const CliRun r = run_cli("eval --db " + db + " --out " + (dir_ / "out").string() +
+                           " --methods vlpg --objects oven --perturbations nominal --episodes 1");
+  EXPECT_EQ(r.exit_code, 1) << r.out;
+  EXPECT_NE(r.out.find("no finished exploration"), std::string::npos) << r.out;
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "out" / "report.md"));
+}
+
 TEST_F(EvalCommandTest, BadFlagsAreUsageErrors) {
   EXPECT_EQ(run_cli("eval --methods teleport").exit_code, 2);
   EXPECT_EQ(run_cli("eval --perturbations earthquake").exit_code, 2);
