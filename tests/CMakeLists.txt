@@ -55,3 +55,29 @@ add_test(NAME dockerfile_uses_install_deps
          COMMAND grep -c "install-deps.sh" ${PROJECT_SOURCE_DIR}/docker/Dockerfile)
 set_tests_properties(dockerfile_uses_install_deps PROPERTIES LABELS lint
                      PASS_REGULAR_EXPRESSION "^[4-9]")
+
+# Browser tests of the dashboard (tests/e2e): Debian's chromium driven by playwright-core from
+# npm, against the real `vlpg-nav serve`. The fixture installs playwright-core from the lockfile
+# into the build tree (never a browser: playwright-core downloads none); RUN_SERIAL because the
+# simulated robot runs in real time and must not starve next to the other suites on 2 cores.
+find_program(VLPG_NODE node)
+find_program(VLPG_NPM npm)
+find_program(VLPG_CHROMIUM NAMES chromium chromium-browser)
+if(VLPG_NODE AND VLPG_NPM AND VLPG_CHROMIUM)
+  set(VLPG_E2E_DIR ${CMAKE_CURRENT_BINARY_DIR}/e2e)
+  configure_file(e2e/package.json ${VLPG_E2E_DIR}/package.json COPYONLY)
+  configure_file(e2e/package-lock.json ${VLPG_E2E_DIR}/package-lock.json COPYONLY)
+  add_test(NAME dashboard_e2e_npm_ci
+           COMMAND ${VLPG_NPM} ci --no-audit --no-fund --ignore-scripts
+           WORKING_DIRECTORY ${VLPG_E2E_DIR})
+  set_tests_properties(dashboard_e2e_npm_ci PROPERTIES LABELS e2e TIMEOUT 300
+                       FIXTURES_SETUP dashboard_e2e_deps
+                       ENVIRONMENT "PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1")
+  add_test(NAME dashboard_e2e COMMAND ${VLPG_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/e2e/dashboard_e2e.mjs
+                                      $<TARGET_FILE:vlpg-nav>)
+  set_tests_properties(dashboard_e2e PROPERTIES LABELS e2e TIMEOUT 600 RUN_SERIAL TRUE
+                       FIXTURES_REQUIRED dashboard_e2e_deps
+                       ENVIRONMENT "VLPG_SOURCE_DIR=${PROJECT_SOURCE_DIR};VLPG_CHROMIUM=${VLPG_CHROMIUM};VLPG_E2E_NODE_MODULES=${VLPG_E2E_DIR}/node_modules;VLPG_E2E_ARTIFACTS=${VLPG_E2E_DIR}/artifacts;PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1")
+else()
+  message(STATUS "dashboard_e2e skipped: needs node, npm and chromium (docker/install-deps.sh)")
+endif()

@@ -1,0 +1,158 @@
+// Wires the dashboard: REST loads, the stream, the map, the camera and the missions panel.
+
+import {allNodes, api} from './api.js';
+import {CameraView} from './camera.js';
+import {drawHeatLegend} from './colors.js';
+import {deg} from './geometry.js';
+import {MapView} from './map_view.js';
+import {Missions, eventFromRow} from './missions.js';
+import {occupancyLayer, probabilityLayer} from './raster.js';
+import {Stream} from './stream.js';
+import {StaleIndicator} from './status.js';
+import {ViewpointQuery} from './viewpoint_query.js';
+
+const $ = (id) => document.getElementById(id);
+const GRAPH_RELOAD_DELAY_MS = 2000;
+
+const popup = $('node-popup');
+const mapView = new MapView($('map'), showNodePopup);
+const camera = new CameraView($('camera'), $('camera-info'));
+const stale = new StaleIndicator($('stale'), $('connection'));
+const query = new ViewpointQuery(mapView, $('score-legend'));
+
+function showNodePopup(node, sx, sy) {
+  if (!node) {
+    popup.hidden = true;
+    return;
+  }
+  const score = mapView.scores.get(node.id);
+  popup.replaceChildren();
+  const lines = [
+    `node ${node.id}`,
+    `x ${node.pose.x.toFixed(2)} m, y ${node.pose.y.toFixed(2)} m`,
+    `heading ${deg(node.pose.theta).toFixed(0)}°`,
+    score === undefined ? 'score: not among the top k' : `p(${query.object}) ${score.toFixed(3)}`,
+  ];
+  for (const l of lines) popup.append(Object.assign(document.createElement('div'), {textContent: l}));
+  popup.style.left = `${Math.min(sx + 12, mapView.canvas.clientWidth - 180)}px`;
+  popup.style.top = `${Math.max(0, sy - 10)}px`;
+  popup.hidden = false;
+}
+
+const missions = new Missions({
+  form: $('mission-form'), query: $('query'), start: $('start'), error: $('query-error'),
+  title: $('mission-title'), state: $('mission-state'), cancel: $('cancel'),
+  reason: $('mission-reason'), result: $('mission-result'), timeline: $('timeline'),
+  list: $('past-missions'),
+}, {
+  onCurrent(mission, changed) {
+    if (!changed) return;
+    showNodePopup(null);
+    mapView.set({path: null, goal: null, heat: null});
+    query.run(mission.object);
+  },
+  onHistory(mission) {
+    if (!['accepted', 'executing', 'canceling'].includes(mission.state)) loadProbabilityMap(mission.id);
+  },
+  onEvent(event) {
+    if (event.goal) mapView.set({goal: event.goal});
+    if (event.path) mapView.set({path: event.path});
+    if (event.probability_map) showHeat({...event.probability_map, mission_id: event.mission_id});
+  },
+});
+
+function showHeat(pm) {
+  try {
+    mapView.set({heat: probabilityLayer(pm)});
+  } catch (e) {
+    $('score-legend').textContent = `probability map unusable: ${e.message}`;
+  }
+}
+
+// An ended mission's last probability map; only missions that ran the local search have one.
+async function loadProbabilityMap(id) {
+  const searched = missions.eventsOf(id).some((e) => e.type === 'replan' || e.probability_map);
+  if (!searched) return;
+  try {
+    const pm = await api.probabilityMap(id);
+    if (missions.current && missions.current.id === id) showHeat({...pm, mission_id: id});
+  } catch {
+    // None stored: nothing to overlay.
+  }
+}
+
+let graphTimer = null;
+async function loadGraph() {
+  const [summary, nodes] = await Promise.all([api.graph(), allNodes()]);
+  $('graph-summary').textContent = `${summary.site} · ${summary.nodes} nodes · ${summary.encoder_id}`;
+  mapView.set({nodes});
+  query.rerun();
+}
+
+async function resync(topic, afterSeq) {
+  if (topic === 'graph') {
+    clearTimeout(graphTimer);
+    graphTimer = setTimeout(loadGraph, GRAPH_RELOAD_DELAY_MS);
+    return;
+  }
+  if (afterSeq === undefined) {
+    await missions.init();
+    if (missions.current) await missions.loadEvents(missions.current.id);
+    return;
+  }
+  const pageSize = 500;
+  for (let after = afterSeq; ;) {
+    const {events} = await api.events(after, pageSize);
+    for (const row of events) {
+      stream.markSeen('events', row.seq);
+      missions.add(eventFromRow(row));
+      after = Math.max(after, row.seq);
+    }
+    if (events.length < pageSize) break;
+  }
+  missions.refreshList();
+}
+
+const stream = new Stream(['pose', 'map', 'frame', 'events', 'graph'], {
+  onState: (state, detail) => stale.connection(state, detail),
+  onResync: (topic, afterSeq) => resync(topic, afterSeq).catch((e) => stale.connection('open', e.message)),
+  onMessage(topic, data, seq) {
+    if (topic === 'pose') {
+      stale.pose();
+      mapView.addPose(data);
+      const cur = missions.current;
+      if (data.goal && cur && data.mission_id === cur.id) mapView.set({goal: data.goal});
+    } else if (topic === 'frame') {
+      camera.show(data);
+    } else if (topic === 'map') {
+      if (data.kind === 'probability') {
+        const cur = missions.current;
+        if (!cur || data.mission_id === undefined || data.mission_id === cur.id) showHeat(data);
+      } else if (data.data) {
+        mapView.setOccupancy(occupancyLayer(data));
+      }
+    } else if (topic === 'events') {
+      missions.add({...data, seq});
+    } else if (topic === 'graph') {
+      resync('graph');
+    }
+  },
+});
+
+$('heat-opacity').addEventListener('input', (e) => mapView.set({heatOpacity: e.target.value / 100}));
+mapView.heatOpacity = $('heat-opacity').value / 100;
+$('fit-map').addEventListener('click', () => mapView.fit());
+drawHeatLegend($('heat-legend'));
+
+async function main() {
+  try {
+    mapView.setOccupancy(occupancyLayer(await api.map()));
+    await loadGraph();
+  } catch (e) {
+    $('graph-summary').textContent = `map or graph unavailable: ${e.message}`;
+  }
+  stream.connect();
+  await missions.init();
+  document.body.dataset.ready = 'true';
+}
+main();
