@@ -30,6 +30,13 @@ bool is_terminal(std::string_view type) {
   return type == "succeeded" || type == "canceled" || type == "aborted";
 }
 
+// The payload of an event the service itself records (not the controller): stored and streamed
+// alike, with the mission id added on the stream.
+nlohmann::json service_event(std::string_view type, std::string_view state, double stamp_s,
+                             const std::string& message) {
+  return {{"type", type}, {"state", state}, {"stamp", stamp_s}, {"message", message}};
+}
+
 const MissionServiceOptions& validated(const MissionServiceOptions& options) {
   options.validate();
   return options;
@@ -86,17 +93,19 @@ MissionTicket MissionService::submit(const std::string& text) {
                     std::to_string(options_.queue_limit) + ")");
   }
   std::int64_t id = 0;
-  const nlohmann::json payload = {{"text", text}, {"object", object}, {"state", "accepted"}};
+  const double stamp = sim_now_s_.load();
+  nlohmann::json payload =
+      service_event("accepted", "accepted", stamp, "mission accepted: view the " + object);
+  payload["text"] = text;
+  payload["object"] = object;
   std::int64_t seq = 0;
+  // Published under the store's lock, so the stream carries events in seq order.
   hooks_.with_store([&](MissionStore& store) {
-    id = store.create(hooks_.site, text, object, "accepted", sim_now_s_.load(), payload.dump());
+    id = store.create(hooks_.site, text, object, "accepted", stamp, payload.dump());
     seq = store.last_seq();
+    payload["mission_id"] = id;
+    hub_->publish(http::StreamTopic::kEvents, static_cast<std::uint64_t>(seq), payload);
   });
-  hub_->publish(http::StreamTopic::kEvents, static_cast<std::uint64_t>(seq),
-                nlohmann::json{{"mission_id", id},
-                               {"type", "accepted"},
-                               {"state", "accepted"},
-                               {"message", "mission accepted: view the " + object}});
   queue_.emplace_back(id, object);
   wake_.notify_all();
   MissionTicket ticket;
@@ -111,24 +120,29 @@ std::optional<MissionRow> MissionService::cancel(std::int64_t id) {
     for (auto it = queue_.begin(); it != queue_.end(); ++it) {
       if (it->first != id) continue;
       queue_.erase(it);
+      const std::string reason = "canceled before it started";
+      nlohmann::json payload = service_event("canceled", "canceled", sim_now_s_.load(), reason);
+      payload["reason"] = reason;
       std::int64_t seq = 0;
       hooks_.with_store([&](MissionStore& store) {
-        seq = store.append_event(id, sim_now_s_.load(), "canceled",
-                                 nlohmann::json{{"reason", "canceled before it started"}}.dump(),
-                                 "canceled", "canceled before it started");
+        seq = store.append_event(id, payload["stamp"].get<double>(), "canceled", payload.dump(),
+                                 "canceled", reason);
+        payload["mission_id"] = id;
+        hub_->publish(http::StreamTopic::kEvents, static_cast<std::uint64_t>(seq), payload);
       });
-      hub_->publish(http::StreamTopic::kEvents, static_cast<std::uint64_t>(seq),
-                    {{"mission_id", id}, {"type", "canceled"}, {"state", "canceled"}});
       return get(id);
     }
     if (running_ == id && !cancel_running_) {
       cancel_running_ = true;
+      nlohmann::json payload = service_event("canceling", "canceling", sim_now_s_.load(),
+                                             "canceling: the robot stops at the next cycle");
       std::int64_t seq = 0;
       hooks_.with_store([&](MissionStore& store) {
-        seq = store.append_event(id, sim_now_s_.load(), "canceling", "{}", "canceling");
+        seq = store.append_event(id, payload["stamp"].get<double>(), "canceling", payload.dump(),
+                                 "canceling");
+        payload["mission_id"] = id;
+        hub_->publish(http::StreamTopic::kEvents, static_cast<std::uint64_t>(seq), payload);
       });
-      hub_->publish(http::StreamTopic::kEvents, static_cast<std::uint64_t>(seq),
-                    {{"mission_id", id}, {"type", "canceling"}, {"state", "canceling"}});
     }
   }
   return get(id);
@@ -358,11 +372,6 @@ void MissionService::record(std::int64_t mission, const MissionEvent& event) {
   }
   std::int64_t seq = 0;
   const std::string text = payload.dump();
-  hooks_.with_store([&](MissionStore& store) {
-    seq = store.append_event(mission, event.stamp_s, event.type, text,
-                             state ? std::optional<std::string_view>(*state) : std::nullopt, reason,
-                             result);
-  });
   payload["mission_id"] = mission;
   if (event.probability_map) {
     nlohmann::json map = payload["probability_map"];
@@ -370,7 +379,12 @@ void MissionService::record(std::int64_t mission, const MissionEvent& event) {
     hub_->publish(http::StreamTopic::kMap, map);
     payload.erase("probability_map");  // Large; clients get it on the map topic or by REST.
   }
-  hub_->publish(http::StreamTopic::kEvents, static_cast<std::uint64_t>(seq), payload);
+  hooks_.with_store([&](MissionStore& store) {  // Publish under the lock: seq order.
+    seq = store.append_event(mission, event.stamp_s, event.type, text,
+                             state ? std::optional<std::string_view>(*state) : std::nullopt, reason,
+                             result);
+    hub_->publish(http::StreamTopic::kEvents, static_cast<std::uint64_t>(seq), payload);
+  });
 }
 
 void MissionService::sleep_until_next_cycle() {
