@@ -74,7 +74,13 @@ TEST_F(StreamTest, OnlySubscribedTopicsArriveAndBadSubscriptionsGetErrors) {
   ASSERT_EQ(
       client.post("/api/v1/graph/nodes", node_body(3.0, 4.0, 1.0, random_embedding(dim, 8))).status,
       201u);
-  EXPECT_FALSE(stream.read(milliseconds(300)));  // No graph message for a pose/map client.
+  // No graph message for a pose/map client (the simulated robot's pose streams meanwhile).
+  const auto until = std::chrono::steady_clock::now() + milliseconds(500);
+  while (std::chrono::steady_clock::now() < until) {
+    const auto m = stream.read(milliseconds(100));
+    if (!m) break;
+    EXPECT_TRUE((*m)["topic"] == "pose" || (*m)["topic"] == "map") << m->dump();
+  }
 }
 
 TEST_F(StreamTest, UpgradesElsewhereAre404) {
