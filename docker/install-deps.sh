@@ -16,6 +16,7 @@ packages=(
   docker-compose
   libfaiss-dev libopenblas-dev liblapack-dev
   chromium nodejs
+  wrk
 )
 # npm for the dashboard's browser tests; a nodejs build that bundles npm (NodeSource) conflicts
 # with Debian's npm package, so it is asked for only when no npm is on the PATH.
