@@ -119,6 +119,13 @@ std::vector<MissionEventRow> MissionStore::events_after(std::int64_t after_seq,
   return rows;
 }
 
+std::map<std::string, int> MissionStore::count_by_state() {
+  Statement q = store_.writer().prepare("SELECT state, COUNT(*) FROM missions GROUP BY state");
+  std::map<std::string, int> counts;
+  while (q.step()) counts[q.column_text(0)] = static_cast<int>(q.column_int64(1));
+  return counts;
+}
+
 std::int64_t MissionStore::last_seq() {
   Statement q = store_.writer().prepare("SELECT COALESCE(MAX(seq), 0) FROM mission_events");
   q.step();

@@ -2,6 +2,7 @@
 #define VLPG_DB_MISSION_STORE_H_
 
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -58,6 +59,8 @@ class MissionStore {
   // Events with seq > 'after_seq', oldest first, of 'mission' when set, at most 'limit'.
   std::vector<MissionEventRow> events_after(std::int64_t after_seq,
                                             std::optional<std::int64_t> mission, int limit);
+  // Missions per state (states without missions are absent), one indexed query.
+  std::map<std::string, int> count_by_state();
   // The highest seq written so far (0 when none).
   std::int64_t last_seq();
   // Every mission not yet ended becomes aborted with 'reason' and an "aborted" event carrying

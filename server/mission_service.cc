@@ -196,13 +196,9 @@ std::map<std::string, int> MissionService::state_counts() {
        {"accepted", "executing", "canceling", "succeeded", "canceled", "aborted"}) {
     counts[state] = 0;
   }
-  std::int64_t before = 0;
-  while (true) {
-    const std::vector<MissionRow> rows = list(std::nullopt, 1000, before);
-    for (const MissionRow& r : rows) ++counts[r.state];
-    if (rows.size() < 1000) break;
-    before = rows.back().id;
-  }
+  hooks_.with_store([&](MissionStore& store) {
+    for (const auto& [state, n] : store.count_by_state()) counts[state] = n;
+  });
   return counts;
 }
 

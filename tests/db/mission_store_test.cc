@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
 #include <string>
 
 #include "db/db_error.h"
@@ -60,6 +61,8 @@ TEST_F(MissionStoreTest, ListFiltersByStateNewestFirstAndPages) {
   EXPECT_EQ(all.front().id, 5);
   EXPECT_EQ(missions_.list("aborted", 10).size(), 1u);
   EXPECT_EQ(missions_.list("aborted", 10)[0].reason, "robot disconnected");
+  EXPECT_EQ(missions_.count_by_state(),
+            (std::map<std::string, int>{{"aborted", 1}, {"accepted", 4}}));
   const std::vector<MissionRow> page = missions_.list(std::nullopt, 2, 4);
   ASSERT_EQ(page.size(), 2u);
   EXPECT_EQ(page[0].id, 3);
