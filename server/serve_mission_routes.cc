@@ -24,16 +24,11 @@ constexpr int kMaxPage = 1000;
 constexpr int kPngPixelsPerCell = 4;
 
 std::int64_t mission_id(const http::RouteRequest& r) {
-  const std::string& text = r.params.at("id");
-  std::int64_t id = 0;
-  for (const char c : text) {
-    if (c < '0' || c > '9' || id > (INT64_MAX - 9) / 10) {
-      throw ApiError(404, "not_found", "no mission " + text, "id");
-    }
-    id = id * 10 + (c - '0');
+  try {
+    return http::id_param(r, "id");
+  } catch (const ApiError&) {  // The same rule as node ids, with the mission's message.
+    throw ApiError(404, "not_found", "no mission " + r.params.at("id"), "id");
   }
-  if (id <= 0) throw ApiError(404, "not_found", "no mission " + text, "id");
-  return id;
 }
 
 MissionRow existing(MissionService& missions, std::int64_t id) {

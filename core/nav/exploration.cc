@@ -195,21 +195,7 @@ bool Explorer::view_says_stop() {
 std::optional<CellIndex> Explorer::planning_start() const {
   const std::optional<CellIndex> cell = costmap_->world_to_cell(robot_.pose().translation());
   if (!cell) return std::nullopt;
-  if (!costmap_->is_lethal(*cell)) return cell;
-  const int radius = static_cast<int>(std::ceil(kStartSearchRadiusM / costmap_->resolution()));
-  std::optional<CellIndex> best;
-  int best_d2 = std::numeric_limits<int>::max();
-  for (int dy = -radius; dy <= radius; ++dy) {
-    for (int dx = -radius; dx <= radius; ++dx) {
-      const CellIndex c{cell->x + dx, cell->y + dy};
-      const int d2 = dx * dx + dy * dy;
-      if (d2 <= radius * radius && d2 < best_d2 && !costmap_->is_lethal(c)) {
-        best = c;
-        best_d2 = d2;
-      }
-    }
-  }
-  return best;
+  return nearest_free_cell(*costmap_, *cell, kStartSearchRadiusM);
 }
 
 bool Explorer::select_goal() {

@@ -351,27 +351,15 @@ void MissionController::refresh_maps() {
   map_version_ = version;
 }
 
-std::optional<Pose2> MissionController::nearest_free(const Pose2& robot) const {
-  const std::optional<CellIndex> cell = costmap_->world_to_cell(robot.translation());
+std::optional<Pose2> MissionController::nearest_free(const Pose2& pose) const {
+  const std::optional<CellIndex> cell = costmap_->world_to_cell(pose.translation());
   if (!cell) return std::nullopt;
-  if (!costmap_->is_lethal(*cell)) return robot;
-  const int radius =
-      static_cast<int>(std::ceil(options_.start_search_radius_m / costmap_->resolution()));
-  std::optional<CellIndex> best;
-  int best_d2 = std::numeric_limits<int>::max();
-  for (int dy = -radius; dy <= radius; ++dy) {
-    for (int dx = -radius; dx <= radius; ++dx) {
-      const CellIndex c{cell->x + dx, cell->y + dy};
-      const int d2 = dx * dx + dy * dy;
-      if (d2 <= radius * radius && d2 < best_d2 && !costmap_->is_lethal(c)) {
-        best = c;
-        best_d2 = d2;
-      }
-    }
-  }
-  if (!best) return std::nullopt;
-  const Eigen::Vector2d p = costmap_->cell_center(*best);
-  return Pose2{p.x(), p.y(), robot.theta};
+  const std::optional<CellIndex> free =
+      nearest_free_cell(*costmap_, *cell, options_.start_search_radius_m);
+  if (!free) return std::nullopt;
+  if (*free == *cell) return pose;
+  const Eigen::Vector2d p = costmap_->cell_center(*free);
+  return Pose2{p.x(), p.y(), pose.theta};
 }
 
 void MissionController::cancel(const std::string& reason) {

@@ -1,6 +1,7 @@
 #include "core/planning/costmap.h"
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -62,6 +63,25 @@ Costmap::Costmap(const OccupancyGrid& grid, const DistanceField& field,
 
 double Costmap::clearance_m(CellIndex c) const {
   return clearance_m_[static_cast<std::size_t>(linear_index(c))];
+}
+
+std::optional<CellIndex> nearest_free_cell(const Costmap& costmap, CellIndex cell,
+                                           double radius_m) {
+  if (!costmap.is_lethal(cell)) return cell;
+  const int radius = static_cast<int>(std::ceil(radius_m / costmap.resolution()));
+  std::optional<CellIndex> best;
+  int best_d2 = std::numeric_limits<int>::max();
+  for (int dy = -radius; dy <= radius; ++dy) {
+    for (int dx = -radius; dx <= radius; ++dx) {
+      const CellIndex c{cell.x + dx, cell.y + dy};
+      const int d2 = dx * dx + dy * dy;
+      if (d2 <= radius * radius && d2 < best_d2 && !costmap.is_lethal(c)) {
+        best = c;
+        best_d2 = d2;
+      }
+    }
+  }
+  return best;
 }
 
 }  // namespace vlpg

@@ -65,6 +65,10 @@ class Costmap {
   std::vector<float> clearance_m_;  // Row-major like the grid.
 };
 
+// 'cell' when it is not lethal, else the nearest non-lethal cell within 'radius_m' of it (cell
+// centre distance); nullopt when there is none.
+std::optional<CellIndex> nearest_free_cell(const Costmap& costmap, CellIndex cell, double radius_m);
+
 }  // namespace vlpg
 
 #endif  // VLPG_CORE_PLANNING_COSTMAP_H_

@@ -11,28 +11,12 @@
 #include <random>
 #include <string>
 
+#include "tests/cli/cli_run.h"
+
 namespace {
 
-struct CliRun {
-  int exit_code = -1;
-  std::string out;
-};
-
-// Runs the CLI with 'args' through the shell; stdout captured, stderr appended after it when
-// 'merge_stderr'.
-CliRun run_cli(const std::string& args, bool merge_stderr = false) {
-  const std::string command =
-      std::string(VLPG_CLI_PATH) + " " + args + (merge_stderr ? " 2>&1" : " 2>/dev/null");
-  CliRun run;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return run;
-  std::array<char, 4096> buffer{};
-  std::size_t n = 0;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.out.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
-}
+using vlpg::testing::CliRun;
+using vlpg::testing::run_cli;
 
 class CliTest : public ::testing::Test {
  protected:

@@ -13,24 +13,15 @@
 #include <sstream>
 #include <string>
 
+#include "tests/cli/cli_run.h"
+
 namespace {
 
-struct CliRun {
-  int exit_code = -1;
-  std::string out;  // stdout, then stderr.
-};
+using vlpg::testing::CliRun;
 
+// The eval command from the repository root (its default world is a relative path).
 CliRun run_cli(const std::string& args) {
-  const std::string command = "cd " VLPG_SOURCE_DIR " && " VLPG_CLI_PATH " " + args + " 2>&1";
-  CliRun run;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return run;
-  std::array<char, 4096> buffer{};
-  std::size_t n = 0;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.out.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
+  return vlpg::testing::run_cli(args, true, VLPG_SOURCE_DIR);
 }
 
 std::string read_file(const std::filesystem::path& path) {

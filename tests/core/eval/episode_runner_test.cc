@@ -11,34 +11,15 @@
 #include <vector>
 
 #include "core/eval/sae.h"
-#include "core/sim/column_camera.h"
-#include "core/sim/lattice_survey.h"
-#include "server/world_json.h"
+#include "tests/core/surveyed_house.h"
 
 namespace vlpg {
 namespace {
 
-const Pose2 kStart{1.5, 6.2, 0.0};  // The default world's evaluation start.
+constexpr Pose2 kStart = testing::SurveyedHouse::kStart;
 
-struct House {
-  World world = server::load_world(VLPG_SOURCE_DIR "/server/worlds/two_bedroom_house");
-  SimEncoder encoder{world.objects, SimEncoderOptions{}};
-  PoseGraph graph{[this] {
-    PoseGraphOptions o;
-    o.encoder_id = encoder.id();
-    o.dim = encoder.dim();
-    return o;
-  }()};
+struct House : testing::SurveyedHouse {
   EpisodeRunner runner{world, "two_bedroom_house", graph, encoder, kStart, {}};
-
-  House() {
-    const ColumnCamera camera(world, CameraOptions{});
-    std::uint64_t k = 0;
-    for (const Pose2& p : lattice_survey(world.map, {})) {
-      const std::vector<float> e = encoder.encode_view(camera.render_view(p), world, ++k);
-      graph.insert_if_novel({static_cast<double>(k), p, e});
-    }
-  }
 };
 
 class EpisodeRunnerTest : public ::testing::Test {

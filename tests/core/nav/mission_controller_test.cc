@@ -14,35 +14,15 @@
 #include "core/eval/ground_truth.h"
 #include "core/geometry/angle.h"
 #include "core/sim/column_camera.h"
-#include "core/sim/lattice_survey.h"
 #include "core/sim/sim_encoder.h"
 #include "core/sim/simulated_robot.h"
-#include "server/world_json.h"
+#include "tests/core/surveyed_house.h"
 
 namespace vlpg {
 namespace {
 
-const Pose2 kStart{1.5, 6.2, 0.0};  // The default world's evaluation start.
-
-struct House {
-  World world = server::load_world(VLPG_SOURCE_DIR "/server/worlds/two_bedroom_house");
-  SimEncoder encoder{world.objects, SimEncoderOptions{}};
-  PoseGraph graph{[this] {
-    PoseGraphOptions o;
-    o.encoder_id = encoder.id();
-    o.dim = encoder.dim();
-    return o;
-  }()};
-
-  House() {
-    const ColumnCamera camera(world, CameraOptions{});
-    std::uint64_t k = 0;
-    for (const Pose2& p : lattice_survey(world.map, {})) {
-      const std::vector<float> e = encoder.encode_view(camera.render_view(p), world, ++k);
-      graph.insert_if_novel({static_cast<double>(k), p, e});
-    }
-  }
-};
+using House = testing::SurveyedHouse;
+constexpr Pose2 kStart = House::kStart;
 
 class MissionControllerTest : public ::testing::Test {
  protected:
