@@ -100,7 +100,7 @@ TEST_F(StreamTest, SlowClientGetsLatestOnlyMapsAndDoesNotGrowTheServer) {
   StreamClient fast(server.port());
   ASSERT_EQ(fast.subscribe({"map"})["type"], "subscribed");
 
-  // 600 x 600 cells: ~480 kB per published map, 60 of them ~29 MB in total.
+  // 600 x 600 cells: ~480 kB per published map, 200 after the warm-up ~96 MB in total.
   const int side = 600;
   const std::string cells(static_cast<std::size_t>(side * side), '\0');
   json map = {{"width", side},
@@ -117,13 +117,17 @@ TEST_F(StreamTest, SlowClientGetsLatestOnlyMapsAndDoesNotGrowTheServer) {
     const ApiResponse r = client.put("/api/v1/map", map);
     ASSERT_EQ(r.status, 200u) << r.body;
   };
-  for (int i = 0; i < 5; ++i) put(i);
+  // The warm-up lets the allocator's arenas (one per server thread) reach their working size:
+  // a loaded CI machine saw 16 MB of growth between the 5th and the 60th map without any queue.
+  const int warm = 20;
+  const int total = warm + 200;
+  for (int i = 0; i < warm; ++i) put(i);
   const long rss_warm = server.rss_kb();
-  for (int i = 5; i < 60; ++i) put(i);
+  for (int i = warm; i < total; ++i) put(i);
   const long rss_after = server.rss_kb();
-  // Unbounded queueing would hold ~25 MB more for the slow client; bounded, it holds at most
-  // the message in flight and the latest one.
-  EXPECT_LT(rss_after - rss_warm, 12 * 1024) << rss_warm << " kB -> " << rss_after << " kB";
+  // Unbounded queueing would hold ~96 MB more for the slow client; bounded, it holds at most
+  // the message in flight and the latest one, plus the allocator's slack.
+  EXPECT_LT(rss_after - rss_warm, 32 * 1024) << rss_warm << " kB -> " << rss_after << " kB";
   const std::string metrics = client.get("/metrics").body;
   std::printf("slow client: server RSS %ld kB -> %ld kB, %.0f maps dropped\n", rss_warm, rss_after,
               metric(metrics, "vlpg_ws_dropped_messages_total{topic=\"map\"}"));
@@ -131,12 +135,13 @@ TEST_F(StreamTest, SlowClientGetsLatestOnlyMapsAndDoesNotGrowTheServer) {
 
   // The fast client ends with the newest map: latest-only never loses the last message.
   double last_x = -1.0;
-  while (last_x < 59.0) {
+  const double newest = total - 1;
+  while (last_x < newest) {
     const auto m = fast.read_topic("map", milliseconds(5000));
     ASSERT_TRUE(m) << "last origin.x " << last_x;
     last_x = (*m)["data"]["origin"]["x"].get<double>();
   }
-  EXPECT_EQ(last_x, 59.0);
+  EXPECT_EQ(last_x, newest);
 }
 
 }  // namespace
