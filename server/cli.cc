@@ -17,6 +17,7 @@
 #include "server/explore_command.h"
 #include "server/lattice_survey_run.h"
 #include "server/serve_command.h"
+#include "server/sim_robot_command.h"
 #include "server/version.h"
 #include "server/world_json.h"
 #include "server/world_writer.h"
@@ -151,6 +152,8 @@ int run(const CliOptions& o, std::ostream& out, std::ostream& err) {
            "--help)\n";
     out << "  vlpg-nav eval [--world DIR] [--methods all|LIST] [--episodes N] ...  the paper's "
            "evaluation (eval --help)\n";
+    out << "  vlpg-nav sim-robot --connect ws://HOST:PORT/api/v1/robot ...  the simulated robot "
+           "as its own process on the robot link (sim-robot --help)\n";
     return 0;
   }
   if (o.command == "version") {
@@ -188,6 +191,7 @@ int run_cli(std::span<const std::string> args, std::ostream& out, std::ostream& 
   try {
     if (!args.empty() && args[0] == "serve") return run_serve(args.subspan(1), out, err);
     if (!args.empty() && args[0] == "eval") return run_eval_cli(args.subspan(1), out, err);
+    if (!args.empty() && args[0] == "sim-robot") return run_sim_robot(args.subspan(1), out, err);
     return run(parse_cli(args), out, err);
   } catch (const UsageError& e) {
     err << "vlpg-nav: " << e.what() << "\n";

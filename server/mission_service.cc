@@ -13,13 +13,14 @@
 #include "core/sim/frame_renderer.h"
 #include "server/http/base64.h"
 #include "server/mission_json.h"
+#include "server/robot/remote_robot_driver.h"
+#include "server/robot/sim_robot_driver.h"
 
 namespace vlpg::server {
 
-using SteadyClock = std::chrono::steady_clock;
-
 struct MissionService::Active {
   std::int64_t id = 0;
+  std::uint64_t session = 0;  // The robot connection it started on.
   std::string object;
   std::unique_ptr<MissionController> controller;
 };
@@ -63,14 +64,21 @@ void MissionServiceOptions::validate() const {
 }
 
 MissionService::MissionService(World world, Hooks hooks, std::shared_ptr<http::StreamHub> hub,
-                               http::JsonLog& log, const MissionServiceOptions& options)
+                               http::JsonLog& log, const MissionServiceOptions& options,
+                               robot::RobotLink* remote)
     : world_(std::move(world)),
       hooks_(std::move(hooks)),
       hub_(std::move(hub)),
       log_(log),
       options_(validated(options)),
       encoder_(world_.objects, SimEncoderOptions{}),
-      robot_(world_, options.start, options.robot) {
+      truth_camera_(world_, options.robot.camera) {
+  if (remote) {
+    driver_ = std::make_unique<robot::RemoteRobotDriver>(*remote, world_.map);
+  } else {
+    driver_ = std::make_unique<robot::SimRobotDriver>(world_, options.start, options.robot,
+                                                      options.sim_rate, encoder_);
+  }
   int aborted = 0;
   hooks_.with_store([&](MissionStore& store) {
     aborted = store.abort_unfinished("service restarted", 0.0,
@@ -78,7 +86,6 @@ MissionService::MissionService(World world, Hooks hooks, std::shared_ptr<http::S
   });
   if (aborted > 0)
     log_.warn("missions left unfinished by the last run aborted", {{"count", aborted}});
-  next_wall_ = SteadyClock::now();
   worker_ = std::thread([this] { run(); });
 }
 
@@ -86,6 +93,7 @@ MissionService::~MissionService() { shutdown("service stopped"); }
 
 MissionTicket MissionService::submit(const std::string& text) {
   const std::string object = extract_object_phrase(text);
+  if (const auto reason = driver_->unavailable_reason()) throw RobotUnavailable(*reason);
   const std::lock_guard<std::mutex> lock(mutex_);
   if (stopping_) throw QueueFull("the service is shutting down");
   if (queue_.size() >= options_.queue_limit) {
@@ -215,6 +223,7 @@ void MissionService::shutdown(const std::string& reason) {
     stop_reason_ = reason;
   }
   wake_.notify_all();
+  driver_->interrupt();
   if (worker_.joinable()) worker_.join();
   const std::lock_guard<std::mutex> lock(mutex_);
   for (const auto& [id, object] : queue_) {
@@ -241,7 +250,11 @@ void MissionService::run() {
       }
     }
     step_active();
-    sleep_until_next_cycle();
+    {
+      const std::lock_guard<std::mutex> lock(mutex_);
+      if (stopping_) break;
+    }
+    fresh_ = driver_->cycle();
   }
   if (active_) {
     active_->controller->abort(stop_reason_);  // The sink records it as aborted.
@@ -252,11 +265,16 @@ void MissionService::run() {
 void MissionService::start_next(std::int64_t id, const std::string& object) {
   active_ = std::make_unique<Active>();
   active_->id = id;
+  active_->session = driver_->session();
   active_->object = object;
   active_->controller = std::make_unique<MissionController>(
-      MissionContext{nullptr, &world_.map, &encoder_}, robot_, object, options_.mission,
+      MissionContext{nullptr, &world_.map, &encoder_}, driver_->robot(), object, options_.mission,
       [this, id](const MissionEvent& event) { record(id, event); });
   log_.info("mission started", {{"mission_id", id}, {"object", object}});
+  if (const auto reason = driver_->unavailable_reason()) {
+    active_->controller->abort(*reason);
+    return;
+  }
   active_->controller->start_with_clusters(hooks_.query(object).clusters);
 }
 
@@ -267,7 +285,15 @@ void MissionService::step_active() {
     cancel = cancel_running_;
   }
   if (active_ && cancel) active_->controller->cancel("canceled by request");
-  if (active_ && !active_->controller->done()) active_->controller->tick();
+  if (active_ && !active_->controller->done()) {
+    const auto unavailable = driver_->unavailable_reason();
+    if (unavailable || driver_->session() != active_->session) {
+      active_->controller->abort("robot link lost: " +
+                                 unavailable.value_or("the robot reconnected"));
+    } else if (fresh_) {
+      active_->controller->tick();
+    }
+  }
   if (active_ && active_->controller->done()) {
     log_.info("mission ended", {{"mission_id", active_->id},
                                 {"state", to_string(active_->controller->state())},
@@ -277,31 +303,38 @@ void MissionService::step_active() {
     running_.reset();
     cancel_running_ = false;
   }
-  if (!active_) robot_.stop();
-  robot_.step();
-  sim_now_s_.store(robot_.now_s());
+  Robot& robot = driver_->robot();
+  if (!active_) robot.stop();
+  sim_now_s_.store(robot.now_s());
+  if (!fresh_) return;
   publish_pose();
-  const double now = robot_.now_s();
+  const double now = robot.now_s();
   if (now + 1e-9 >= next_frame_s_) {
     next_frame_s_ = now + options_.frame_period_s;
     if (hub_->clients() > 0) publish_frame();
   }
   if (active_ && options_.node_period_s > 0.0 && hooks_.offer_node && now + 1e-9 >= next_node_s_) {
     next_node_s_ = now + options_.node_period_s;
-    const std::vector<float> embedding = encoder_.encode_view(robot_.view(), world_, ++node_seed_);
-    hooks_.offer_node({now, robot_.state().pose, embedding});
+    offer_view(now);
   }
 }
 
+void MissionService::offer_view(double now) {
+  const std::optional<robot::GraphView> view = driver_->graph_view(++node_seed_);
+  if (view) hooks_.offer_node({now, view->pose, view->embedding});
+}
+
 void MissionService::publish_pose() {
-  const UnicycleState s = robot_.state();
-  nlohmann::json data = {{"stamp", robot_.now_s()},
+  Robot& robot = driver_->robot();
+  const UnicycleState s = robot.state();
+  const std::optional<Pose2> truth = driver_->true_pose();
+  nlohmann::json data = {{"stamp", robot.now_s()},
                          {"x", s.pose.x},
                          {"y", s.pose.y},
                          {"theta", s.pose.theta},
                          {"v", s.v_mps},
                          {"w", s.w_radps},
-                         {"truth", pose_json(robot_.true_pose())}};
+                         {"truth", truth ? pose_json(*truth) : nlohmann::json()}};
   data["mission_id"] = active_ ? nlohmann::json(active_->id) : nlohmann::json();
   if (active_ && active_->controller->goal())
     data["goal"] = pose_json(*active_->controller->goal());
@@ -309,8 +342,11 @@ void MissionService::publish_pose() {
 }
 
 void MissionService::publish_frame() {
-  cv::Mat frame = robot_.render_frame();
-  nlohmann::json data = {{"stamp", robot_.now_s()}, {"width", frame.cols}, {"height", frame.rows}};
+  std::optional<cv::Mat> taken = driver_->take_frame();
+  if (!taken) return;
+  cv::Mat& frame = *taken;
+  nlohmann::json data = {
+      {"stamp", driver_->robot().now_s()}, {"width", frame.cols}, {"height", frame.rows}};
   data["object"] = active_ ? nlohmann::json(active_->object) : nlohmann::json();
   data["detection"] = nullptr;
   data["pixel_error_px"] = nullptr;
@@ -328,21 +364,25 @@ void MissionService::publish_frame() {
 }
 
 nlohmann::json MissionService::result_json(const MissionResult& result) {
-  const GroundTruthScore truth =
-      score_end_pose(world_, robot_.camera(), robot_.true_pose(), active_->object);
-  const bool success = result.state == MissionState::kSucceeded && truth.success;
+  // Ground truth only where it is known (simulation); a real robot's mission has no SAE.
+  const std::optional<Pose2> truth_pose = driver_->true_pose();
+  std::optional<GroundTruthScore> truth;
+  if (truth_pose) truth = score_end_pose(world_, truth_camera_, *truth_pose, active_->object);
+  const bool success = result.state == MissionState::kSucceeded && truth && truth->success;
   nlohmann::json viewpoints = nlohmann::json::array();
   for (const Pose2& v : result.viewpoints) viewpoints.push_back(pose_json(v));
-  nlohmann::json j = {{"final_pose", pose_json(result.final_pose)},
-                      {"true_final_pose", pose_json(robot_.true_pose())},
-                      {"failure", std::string(to_string(result.failure))},
-                      {"angular_error_deg", truth.angular_error_deg},
-                      {"in_view", truth.success},
-                      {"sae", sae_term(success, truth.angular_error_deg)},
-                      {"replans", result.replans},
-                      {"clusters_tried", result.clusters_tried},
-                      {"duration_s", result.duration_s},
-                      {"viewpoints", viewpoints}};
+  const nlohmann::json null;
+  nlohmann::json j = {
+      {"final_pose", pose_json(result.final_pose)},
+      {"true_final_pose", truth_pose ? pose_json(*truth_pose) : null},
+      {"failure", std::string(to_string(result.failure))},
+      {"angular_error_deg", truth ? nlohmann::json(truth->angular_error_deg) : null},
+      {"in_view", truth ? nlohmann::json(truth->success) : null},
+      {"sae", truth ? nlohmann::json(sae_term(success, truth->angular_error_deg)) : null},
+      {"replans", result.replans},
+      {"clusters_tried", result.clusters_tried},
+      {"duration_s", result.duration_s},
+      {"viewpoints", viewpoints}};
   j["pixel_error_px"] = nullptr;
   if (result.detection) {
     const Detection& d = *result.detection;
@@ -381,16 +421,6 @@ void MissionService::record(std::int64_t mission, const MissionEvent& event) {
                              result);
     hub_->publish(http::StreamTopic::kEvents, static_cast<std::uint64_t>(seq), payload);
   });
-}
-
-void MissionService::sleep_until_next_cycle() {
-  const auto period = std::chrono::duration_cast<SteadyClock::duration>(
-      std::chrono::duration<double>(robot_.control_period_s() / options_.sim_rate));
-  next_wall_ += period;
-  const SteadyClock::time_point now = SteadyClock::now();
-  if (next_wall_ < now - std::chrono::seconds(1)) next_wall_ = now;  // Far behind: do not race.
-  std::unique_lock<std::mutex> lock(mutex_);
-  wake_.wait_until(lock, next_wall_, [this] { return stopping_; });
 }
 
 }  // namespace vlpg::server

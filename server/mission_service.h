@@ -20,12 +20,15 @@
 #include "core/graph/viewpoint_query.h"
 #include "core/nav/mission_options.h"
 #include "core/nav/mission_types.h"
+#include "core/sim/column_camera.h"
 #include "core/sim/sim_encoder.h"
 #include "core/sim/simulated_robot.h"
 #include "core/sim/world.h"
 #include "db/mission_store.h"
 #include "server/http/json_log.h"
 #include "server/http/stream_hub.h"
+#include "server/robot/robot_driver.h"
+#include "server/robot/robot_link.h"
 
 namespace vlpg::server {
 
@@ -49,10 +52,12 @@ struct MissionTicket {
   std::size_t queue_position = 0;  // 0: next to run (or running).
 };
 
-// Missions over the in-process simulated robot: one at a time, the rest queued (up to
-// queue_limit), run by a worker thread that steps the robot in simulated time paced to
-// sim_rate x real time, streams pose (every cycle, 10 Hz at the default period), frames and
-// probability maps, and stores every mission event before streaming it with its seq.
+// Missions over one robot, the in-process simulated one or a remote one over the robot link:
+// one at a time, the rest queued (up to queue_limit), run by a worker thread once per control
+// cycle (the simulator's, paced to sim_rate x real time, or the remote robot's odometry). It
+// streams pose (every cycle, 10 Hz at the default period), frames and probability maps, and
+// stores every mission event before streaming it with its seq. A remote robot that disconnects
+// aborts the running mission; missions are refused while none is connected.
 class MissionService {
  public:
   // What the service borrows from the graph owner; all must stay valid until shutdown().
@@ -67,15 +72,17 @@ class MissionService {
   };
 
   // Aborts missions a previous run left unfinished ("service restarted"), then starts the
-  // worker. Throws std::invalid_argument for bad options.
+  // worker. 'remote': the robot link to drive (must outlive this); null: the in-process
+  // simulated robot in 'world'. Throws std::invalid_argument for bad options.
   MissionService(World world, Hooks hooks, std::shared_ptr<http::StreamHub> hub, http::JsonLog& log,
-                 const MissionServiceOptions& options);
+                 const MissionServiceOptions& options, robot::RobotLink* remote = nullptr);
   ~MissionService();
   MissionService(const MissionService&) = delete;
   MissionService& operator=(const MissionService&) = delete;
 
   // Extracts the object from 'text' (throws NoObjectPhrase) and queues the mission; throws
-  // QueueFull when queue_limit missions already wait.
+  // QueueFull when queue_limit missions already wait and RobotUnavailable when no robot can
+  // take it (a remote robot is not connected).
   MissionTicket submit(const std::string& text);
   // Cancels a queued mission at once, an executing one at the next control cycle (its state is
   // "canceling" until then); an ended mission is returned unchanged. nullopt: unknown id.
@@ -96,6 +103,11 @@ class MissionService {
    public:
     using std::runtime_error::runtime_error;
   };
+  class RobotUnavailable : public std::runtime_error {
+   public:
+    using std::runtime_error::runtime_error;
+  };
+  const char* robot_mode() const { return driver_->mode(); }
 
  private:
   struct Active;
@@ -104,9 +116,9 @@ class MissionService {
   void step_active();
   void publish_pose();
   void publish_frame();
+  void offer_view(double now);
   void record(std::int64_t mission, const MissionEvent& event);
   nlohmann::json result_json(const MissionResult& result);
-  void sleep_until_next_cycle();
 
   World world_;
   Hooks hooks_;
@@ -114,7 +126,8 @@ class MissionService {
   http::JsonLog& log_;
   MissionServiceOptions options_;
   SimEncoder encoder_;
-  SimulatedRobot robot_;  // Worker thread only.
+  ColumnCamera truth_camera_;                   // Scores end poses where the truth is known.
+  std::unique_ptr<robot::RobotDriver> driver_;  // Worker thread only, but for interrupt().
 
   mutable std::mutex mutex_;  // Guards everything below.
   std::condition_variable wake_;
@@ -129,7 +142,7 @@ class MissionService {
   double next_frame_s_ = 0.0;
   double next_node_s_ = 0.0;
   std::uint64_t node_seed_ = 0;
-  std::chrono::steady_clock::time_point next_wall_;
+  bool fresh_ = true;  // The last cycle brought a new robot state.
   std::thread worker_;
 };
 

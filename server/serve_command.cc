@@ -10,6 +10,7 @@
 #include "server/http/static_files.h"
 #include "server/serve_context.h"
 #include "server/serve_mission_routes.h"
+#include "server/serve_robot_routes.h"
 #include "server/version.h"
 #include "server/world_json.h"
 
@@ -102,7 +103,8 @@ int serve(const ServeOptions& options, http::JsonLog& log) {
                         {"db", options.db.string()},
                         {"world", options.world.string()},
                         {"web_root", options.web_root.string()},
-                        {"auth", options.token.empty() ? "none" : "bearer"}});
+                        {"auth", options.token.empty() ? "none" : "bearer"},
+                        {"robot", options.robot}});
   auto hub =
       std::make_shared<http::StreamHub>(http::StreamHubOptions{options.ws_event_queue_limit});
   std::unique_ptr<GraphService> graph;
@@ -125,15 +127,26 @@ int serve(const ServeOptions& options, http::JsonLog& log) {
   http::Router router(options.token);
   const http::StaticFiles static_files(options.web_root);
   register_routes(router, context, static_files);
+  // "remote": missions drive whichever robot connects at /api/v1/robot (README "Robot link").
+  std::unique_ptr<robot::RobotLink> link;
+  if (options.robot == "remote") link = std::make_unique<robot::RobotLink>();
   MissionService missions(graph->world(), mission_hooks(options, *graph, log), hub, log,
-                          mission_options(options, graph->world()));
+                          mission_options(options, graph->world()), link.get());
   register_mission_routes(router, missions);
+  register_robot_routes(router, missions, link.get());
   register_mission_metrics(metrics, missions);
   context.shutdown_hooks.push_back([&missions](std::string_view reason) {
     missions.shutdown("service shutting down (" + std::string(reason) + ")");
   });
 
   http::HttpServer server(server_options(options), router, metrics, hub, log);
+  if (link) {
+    robot::RobotSessionOptions robot_options;
+    robot_options.read_message_max_bytes = options.robot_message_max_bytes;
+    robot_options.idle_timeout =
+        std::chrono::seconds(static_cast<long>(std::max(1.0, options.robot_timeout_s)));
+    register_robot_link(server, metrics, *link, log, robot_options);
+  }
   const unsigned short port = server.listen();
   log.info("listening",
            {{"bind", options.bind}, {"port", port}, {"io_threads", options.io_threads}});

@@ -56,6 +56,8 @@ http::HttpResponse submit(MissionService& missions, const http::RouteRequest& r)
     throw ApiError(422, "no_object_phrase", e.what(), "text");
   } catch (const MissionService::QueueFull& e) {
     throw ApiError(409, "queue_full", e.what());
+  } catch (const MissionService::RobotUnavailable& e) {
+    throw ApiError(409, "robot_unavailable", e.what());
   }
 }
 

@@ -162,6 +162,12 @@ std::vector<Setting> settings() {
               "missions that may wait behind the running one; more get 409"),
       boolean("next_cluster_fallback", &O::next_cluster_fallback,
               "missions try the next-ranked VLPG cluster when local search fails"),
+      text("robot", &O::robot,
+           "sim: the in-process simulated robot; remote: a robot connects at /api/v1/robot"),
+      real("robot_timeout_s", &O::robot_timeout_s,
+           "a remote robot silent this long (pings included) is disconnected, s"),
+      integer("robot_message_max_bytes", &O::robot_message_max_bytes,
+              "largest robot-link message (maps, JPEG frames)"),
   };
 }
 
@@ -262,6 +268,13 @@ void ServeOptions::validate() const {
   if (!(explore_max_sim_time_s > 0.0)) reject("explore_max_sim_time_s", "must be > 0");
   if (!(sim_rate > 0.0 && sim_rate <= 1000.0)) reject("sim_rate", "must be in (0, 1000]");
   if (mission_queue_limit < 0) reject("mission_queue_limit", "must be >= 0");
+  if (robot != "sim" && robot != "remote") {
+    reject("robot", "must be sim or remote, got '" + robot + "'");
+  }
+  if (!(robot_timeout_s > 0.0 && robot_timeout_s <= 3600.0)) {
+    reject("robot_timeout_s", "must be in (0, 3600]");
+  }
+  if (robot_message_max_bytes < 1024) reject("robot_message_max_bytes", "must be >= 1024");
 }
 
 ServeOptions resolve_serve_options(std::span<const std::string> args,

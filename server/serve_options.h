@@ -44,6 +44,9 @@ struct ServeOptions {
   double sim_rate = 1.0;        // Simulated robot seconds per wall second, > 0 (1: real time).
   int mission_queue_limit = 4;  // Missions that may wait behind the running one, >= 0.
   bool next_cluster_fallback = true;  // Missions try the next-ranked cluster (ours), or not.
+  std::string robot = "sim";     // "sim": the in-process simulated robot; "remote": the robot link.
+  double robot_timeout_s = 5.0;  // A remote robot silent (pings included) this long is gone, > 0.
+  std::size_t robot_message_max_bytes = 4 << 20;  // Largest robot-link message, >= 1024.
 
   // Throws ServeConfigError naming the first invalid field, including a non-loopback 'bind'
   // without a token.

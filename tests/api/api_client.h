@@ -135,17 +135,27 @@ class ApiClient {
 class StreamClient {
  public:
   // 'receive_buffer_bytes' > 0 shrinks the socket's receive buffer (a slow client's).
-  explicit StreamClient(unsigned short port, int receive_buffer_bytes = 0) : ws_(ioc_) {
+  // 'path': another WebSocket endpoint of the service (the robot link), 'token' its bearer.
+  explicit StreamClient(unsigned short port, int receive_buffer_bytes = 0,
+                        const std::string& path = "/api/v1/stream", const std::string& token = "")
+      : ws_(ioc_) {
     auto& socket = beast::get_lowest_layer(ws_).socket();
     socket.open(tcp::v4());
     if (receive_buffer_bytes > 0) {
       socket.set_option(net::socket_base::receive_buffer_size(receive_buffer_bytes));
     }
     beast::get_lowest_layer(ws_).connect(tcp::endpoint(net::ip::make_address("127.0.0.1"), port));
-    ws_.handshake("127.0.0.1", "/api/v1/stream");
+    if (!token.empty()) {
+      ws_.set_option(
+          beast::websocket::stream_base::decorator([token](beast::websocket::request_type& req) {
+            req.set(bhttp::field::authorization, "Bearer " + token);
+          }));
+    }
+    ws_.handshake("127.0.0.1", path);
   }
 
-  void send(const nlohmann::json& message) { ws_.write(net::buffer(message.dump())); }
+  void send(const nlohmann::json& message) { send_text(message.dump()); }
+  void send_text(const std::string& text) { ws_.write(net::buffer(text)); }
 
   // Subscribes to 'topics' and waits for the acknowledgement.
   nlohmann::json subscribe(const std::vector<std::string>& topics) {

@@ -14,6 +14,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
@@ -102,6 +103,50 @@ inline int run_program(const std::vector<std::string>& argv, const std::filesyst
   waitpid(pid, &status, 0);
   return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
 }
+
+// A program running in the background (e.g. `vlpg-nav sim-robot`), its stdout and stderr in
+// 'log'; killed with SIGKILL if still running when destroyed.
+class ChildProcess {
+ public:
+  ChildProcess(const std::vector<std::string>& argv, const std::filesystem::path& log,
+               const std::map<std::string, std::string>& env = {})
+      : log_(log) {
+    ChildEnvironment child_env(env);
+    ChildArgs args(argv);
+    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    pid_ = fork();
+    if (pid_ < 0) throw std::runtime_error("fork failed");
+    if (pid_ == 0) {
+      dup2(fd, 1);
+      dup2(fd, 2);
+      execve(args.argv()[0], args.argv(), child_env.envp());
+      _exit(127);
+    }
+    close(fd);
+  }
+  ~ChildProcess() { stop(SIGKILL); }
+  ChildProcess(const ChildProcess&) = delete;
+  ChildProcess& operator=(const ChildProcess&) = delete;
+
+  // Sends 'signal' and waits; returns the exit code (-signal when killed by one), or 0 if it
+  // had already been stopped.
+  int stop(int signal) {
+    if (pid_ <= 0) return 0;
+    ::kill(pid_, signal);
+    int status = 0;
+    waitpid(pid_, &status, 0);
+    pid_ = -1;
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -WTERMSIG(status);
+  }
+  std::string log_text() const {
+    std::ifstream in(log_);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+
+ private:
+  std::filesystem::path log_;
+  pid_t pid_ = -1;
+};
 
 // A graph of the default world for tests: a coarse lattice survey (~1000 nodes, ~1.5 s),
 // built once per CLI binary and copied into 'db'.
