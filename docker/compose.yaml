@@ -1,7 +1,9 @@
 # docker compose -f docker/compose.yaml up --build
-# The service listens on all interfaces inside the container, which it only does with a bearer
-# token: set VLPG_TOKEN (e.g. in docker/.env); without one it refuses to start. The port is
-# published on the host's loopback only.
+# Two containers from one image: the service, which drives whatever robot connects to its robot
+# link (VLPG_ROBOT=remote), and the simulated robot as a separate process that speaks only that
+# link, as a real robot would. The service listens on all interfaces inside the container,
+# which it only does with a bearer token: set VLPG_TOKEN (e.g. in docker/.env); without one it
+# refuses to start. The port is published on the host's loopback only.
 services:
   vlpg-nav:
     build:
@@ -11,11 +13,28 @@ services:
     environment:
       VLPG_BIND: 0.0.0.0
       VLPG_TOKEN: ${VLPG_TOKEN:-}
+      VLPG_ROBOT: remote
     ports:
       - "127.0.0.1:8080:8080"
     volumes:
       - vlpg-data:/var/lib/vlpg
       - ../../shared/worlds:/worlds:ro
+    restart: unless-stopped
+  sim-robot:
+    image: vlpg-nav:latest
+    depends_on:
+      vlpg-nav:
+        condition: service_healthy
+    environment:
+      VLPG_TOKEN: ${VLPG_TOKEN:-}
+    command:
+      - sim-robot
+      - --connect
+      - ws://vlpg-nav:8080/api/v1/robot
+      - --world
+      - /usr/share/vlpg-nav/worlds/two_bedroom_house
+    healthcheck:
+      disable: true  # The image's check is the service's /healthz; this container serves none.
     restart: unless-stopped
 volumes:
   vlpg-data:

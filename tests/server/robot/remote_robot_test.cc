@@ -1,0 +1,164 @@
+#include "server/robot/remote_robot.h"
+
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "server/robot/remote_robot_driver.h"
+
+namespace vlpg::server::robot {
+namespace {
+
+using nlohmann::json;
+
+// A connection that records what the link sends.
+class RecordingConnection : public RobotConnection {
+ public:
+  void send(std::string message, bool latest_only) override {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    sent_.push_back(json::parse(message));
+    latest_only_.push_back(latest_only);
+  }
+  void close(std::uint16_t, std::string) override {}
+  std::vector<std::string> ops() const {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    std::vector<std::string> out;
+    for (const json& m : sent_) out.push_back(m["op"]);
+    return out;
+  }
+  json last() const {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    return sent_.back();
+  }
+  bool last_latest_only() const {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    return latest_only_.back();
+  }
+  void clear() {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    sent_.clear();
+    latest_only_.clear();
+  }
+
+ private:
+  mutable std::mutex mutex_;
+  std::vector<json> sent_;
+  std::vector<bool> latest_only_;
+};
+
+class RemoteRobotTest : public ::testing::Test {
+ protected:
+  RobotLink link_;
+  OccupancyGrid fallback_{10, 10, 0.1, {0, 0, 0}, std::vector<std::int8_t>(100, 0)};
+  std::shared_ptr<RecordingConnection> connection_ = std::make_shared<RecordingConnection>();
+
+  void odometry(double stamp, double x) {
+    link_.receive(connection_.get(), Odometry{stamp, {{x, 0.0, 0.0}, 0.1, 0.0}, std::nullopt});
+  }
+};
+
+TEST_F(RemoteRobotTest, SnapshotsAreTheRobotsStateAndClock) {
+  RemoteRobot robot(link_, fallback_);
+  ASSERT_EQ(link_.attach(connection_, Hello{"r", 1, {false, true}}), 1u);
+  odometry(4.5, 0.5);
+  robot.refresh();
+  EXPECT_EQ(robot.now_s(), 4.5);
+  EXPECT_EQ(robot.state().pose.x, 0.5);
+  EXPECT_EQ(&robot.occupancy(), &fallback_);  // No map from the robot yet.
+  link_.receive(connection_.get(),
+                MapUpdate{4.6, OccupancyGrid(4, 4, 0.1, {}, std::vector<std::int8_t>(16, 0))});
+  odometry(4.6, 0.6);
+  EXPECT_EQ(robot.state().pose.x, 0.5);  // Unchanged until the next refresh.
+  robot.refresh();
+  EXPECT_EQ(robot.occupancy().width(), 4);
+  EXPECT_EQ(robot.occupancy_version(), 1u);
+  EXPECT_EQ(robot.now_s(), 4.6);
+}
+
+TEST_F(RemoteRobotTest, ObserveAsksForThePhraseAndReportsOnlyItsDetections) {
+  RemoteRobot robot(link_, fallback_);
+  link_.attach(connection_, Hello{"r", 1, {false, true}});
+  odometry(1.0, 0.0);
+  robot.refresh();
+  EXPECT_FALSE(robot.observe("stove").detection);
+  EXPECT_EQ(connection_->last(), (json{{"op", "detect"}, {"object", "stove"}}));
+  link_.receive(connection_.get(),
+                DetectionReport{1.1, "tv", {}, Detection{1, 2, 3, 4, 0.9, "tv"}});
+  robot.refresh();
+  EXPECT_FALSE(robot.observe("stove").detection);  // A report for another phrase.
+  link_.receive(connection_.get(),
+                DetectionReport{1.2, "stove", {1, 1, 0}, Detection{1, 2, 3, 4, 0.9, "stove"}});
+  robot.refresh();
+  const RobotObservation seen = robot.observe("stove");
+  ASSERT_TRUE(seen.detection);
+  EXPECT_EQ(seen.stamp_s, 1.2);
+  EXPECT_EQ(seen.camera_pose.x, 1.0);
+
+  // The robot reconnects: it is told the phrase again.
+  link_.detach(connection_.get());
+  auto again = std::make_shared<RecordingConnection>();
+  ASSERT_EQ(link_.attach(again, Hello{"r", 1, {false, true}}), 2u);
+  robot.refresh();
+  EXPECT_EQ(again->last(), (json{{"op", "detect"}, {"object", "stove"}}));
+}
+
+TEST_F(RemoteRobotTest, CommandsGoalsAndOneStop) {
+  RemoteRobot robot(link_, fallback_);
+  link_.attach(connection_, Hello{"r", 1, {true, true}});
+  robot.refresh();
+  connection_->clear();
+  robot.command_velocity({0.2, 0.1});
+  EXPECT_EQ(connection_->last()["op"], "cmd_vel");
+  EXPECT_TRUE(connection_->last_latest_only());
+  robot.navigate_to({1, 2, 0});
+  EXPECT_EQ(connection_->last()["goal_id"], 1);
+  EXPECT_EQ(robot.navigation_status(), NavigationStatus::kActive);
+  link_.receive(connection_.get(), NavigationFeedback{1, NavigationStatus::kSucceeded, 0.0});
+  robot.refresh();
+  EXPECT_EQ(robot.navigation_status(), NavigationStatus::kSucceeded);
+  robot.navigate_to({3, 2, 0});  // A newer goal is active until its own result.
+  EXPECT_EQ(robot.navigation_status(), NavigationStatus::kActive);
+  connection_->clear();
+  robot.stop();
+  robot.stop();  // Idle cycles call stop() every period: the robot hears it once.
+  EXPECT_EQ(connection_->ops(), (std::vector<std::string>{"cancel_goal", "stop"}));
+}
+
+TEST_F(RemoteRobotTest, OneRobotAtATimeAndDisconnectsEndTheWait) {
+  auto other = std::make_shared<RecordingConnection>();
+  EXPECT_EQ(link_.attach(connection_, Hello{"a", 1, {false, true}}), 1u);
+  EXPECT_FALSE(link_.attach(other, Hello{"b", 1, {false, true}}));
+  link_.receive(other.get(), Odometry{});  // Not the attached robot's: ignored.
+  EXPECT_EQ(link_.snapshot().odometry_count, 0u);
+  EXPECT_EQ(link_.status().rejected, 1u);
+
+  RemoteRobotDriver driver(link_, fallback_, std::chrono::seconds(20));
+  EXPECT_EQ(driver.unavailable_reason(), "the robot has sent no odometry yet");
+  odometry(1.0, 0.0);
+  EXPECT_FALSE(driver.unavailable_reason());
+  EXPECT_TRUE(driver.cycle());  // The odometry is newer than the driver's snapshot.
+  // The robot drops while the worker waits for its next odometry: the wait ends then, not
+  // after max_wait.
+  const auto start = std::chrono::steady_clock::now();
+  std::thread dropper([this] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    link_.detach(connection_.get());
+  });
+  EXPECT_FALSE(driver.cycle());
+  dropper.join();
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(10));
+  EXPECT_EQ(driver.unavailable_reason(), "no robot connected");
+  EXPECT_EQ(driver.session(), 0u);
+  // With no robot at all, a cycle waits its max_wait (the worker does not spin).
+  RemoteRobotDriver idle(link_, fallback_, std::chrono::milliseconds(200));
+  const auto idle_start = std::chrono::steady_clock::now();
+  EXPECT_FALSE(idle.cycle());
+  EXPECT_GE(std::chrono::steady_clock::now() - idle_start, std::chrono::milliseconds(190));
+}
+
+}  // namespace
+}  // namespace vlpg::server::robot
