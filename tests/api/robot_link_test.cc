@@ -100,6 +100,16 @@ TEST_F(RobotLinkTest, ViewTheStoveOverTheLinkSucceeds) {
   ASSERT_TRUE(ready(status)) << status.dump() << robot->log_text();
   EXPECT_EQ(status["name"], "robot-a");
   EXPECT_EQ(status["capabilities"], json::array({"cmd_vel"}));
+  // The robot's frames and odometry reach the dashboard stream (with the simulator's truth).
+  StreamClient stream(server.port());
+  stream.subscribe({"frame", "pose"});
+  const auto frame = stream.read_topic("frame", milliseconds(5000));
+  ASSERT_TRUE(frame);
+  EXPECT_EQ((*frame)["data"]["width"], 640);
+  EXPECT_FALSE((*frame)["data"]["jpeg"].get<std::string>().empty());
+  const auto pose = stream.read_topic("pose", milliseconds(5000));
+  ASSERT_TRUE(pose);
+  EXPECT_TRUE((*pose)["data"]["truth"].is_object()) << pose->dump();
 
   const ApiResponse accepted = client.post("/api/v1/missions", json{{"text", "view the stove"}});
   ASSERT_EQ(accepted.status, 202u) << accepted.body;
