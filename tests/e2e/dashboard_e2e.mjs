@@ -119,6 +119,9 @@ async function run() {
     await page.waitForSelector('body[data-ready="true"]', {timeout: 20000});
     await page.waitForSelector('#connection[data-state="open"]', {timeout: 10000});
     await page.waitForSelector('#stale[data-state="live"]', {timeout: 10000});
+    await page.waitForSelector('#robot[data-state="live"]', {timeout: 10000});
+    const robot = await page.textContent('#robot');
+    checks.expect(robot === 'robot: simulated', `robot badge says '${robot}'`);
   });
   await checks.run('map canvas shows the occupancy map', async () => {
     const s = await canvasStats(page, '#map');

@@ -59,6 +59,7 @@ export const api = {
   graph: () => request('GET', '/api/v1/graph'),
   nodes: (offset, limit) => request('GET', `/api/v1/graph/nodes${query({offset, limit})}`),
   map: () => request('GET', '/api/v1/map'),
+  robot: () => request('GET', '/api/v1/robot'),
   viewpoints: (object, k, minProbability) =>
     request('POST', '/api/v1/viewpoints', {object, k, min_probability: minProbability}),
   createMission: (text) => request('POST', '/api/v1/missions', {text}),

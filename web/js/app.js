@@ -8,7 +8,7 @@ import {MapView} from './map_view.js';
 import {Missions, eventFromRow} from './missions.js';
 import {occupancyLayer, probabilityLayer} from './raster.js';
 import {Stream} from './stream.js';
-import {StaleIndicator} from './status.js';
+import {RobotBadge, StaleIndicator} from './status.js';
 import {ViewpointQuery} from './viewpoint_query.js';
 
 const $ = (id) => document.getElementById(id);
@@ -18,6 +18,7 @@ const popup = $('node-popup');
 const mapView = new MapView($('map'), showNodePopup);
 const camera = new CameraView($('camera'), $('camera-info'));
 const stale = new StaleIndicator($('stale'), $('connection'));
+new RobotBadge($('robot'), api.robot);  // eslint-disable-line no-new
 const query = new ViewpointQuery(mapView, $('score-legend'));
 
 function showNodePopup(node, sx, sy) {

@@ -1,4 +1,5 @@
-// The connection badge and the stale-data badge (age of the latest robot pose).
+// The connection badge, the stale-data badge (age of the latest robot pose) and the robot badge
+// (which robot missions run on: the in-process simulator or the robot link's).
 
 const STALE_AFTER_MS = 2000;  // Pose streams at 10 Hz; two seconds without one is stale.
 
@@ -32,6 +33,38 @@ export class StaleIndicator {
       [b.dataset.state, b.textContent] = ['live', 'pose: live'];
     } else {
       [b.dataset.state, b.textContent] = ['stale', `pose: stale ${(age / 1000).toFixed(0)} s`];
+    }
+  }
+}
+
+const ROBOT_POLL_MS = 2000;
+
+export class RobotBadge {
+  // 'fetchRobot' resolves to GET /api/v1/robot's body.
+  constructor(badge, fetchRobot) {
+    this.badge = badge;
+    this.fetchRobot = fetchRobot;
+    this.poll();
+    setInterval(() => this.poll(), ROBOT_POLL_MS);
+  }
+
+  async poll() {
+    const b = this.badge;
+    try {
+      const r = await this.fetchRobot();
+      if (r.mode === 'sim') {
+        [b.dataset.state, b.textContent] = ['live', 'robot: simulated'];
+        b.title = 'missions drive the in-process simulated robot';
+      } else if (r.connected) {
+        [b.dataset.state, b.textContent] = ['live', `robot: ${r.name}`];
+        b.title = `remote robot on the link (session ${r.session}; ${r.capabilities.join(', ')})`;
+      } else {
+        [b.dataset.state, b.textContent] = ['stale', 'robot: not connected'];
+        b.title = 'no robot on the link: missions are refused until one connects';
+      }
+    } catch (e) {
+      [b.dataset.state, b.textContent] = ['closed', 'robot: ?'];
+      b.title = e.message;
     }
   }
 }
