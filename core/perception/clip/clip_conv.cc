@@ -1,0 +1,85 @@
+#include "core/perception/clip/clip_conv.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace vlpg {
+namespace {
+
+constexpr float kBatchNormEpsilon = 1e-5f;  // nn.BatchNorm2d's default, as CLIP uses it.
+
+// One row per output pixel holding its kernel*kernel*in receptive field, zeros outside 'x'.
+RowMatrix im2col(const Conv2d& conv, const FeatureMap& x, int out_height, int out_width) {
+  RowMatrix cols = RowMatrix::Zero(out_height * out_width, conv.kernel * conv.kernel * conv.in);
+  for (int oy = 0; oy < out_height; ++oy) {
+    for (int ox = 0; ox < out_width; ++ox) {
+      float* row = cols.row(oy * out_width + ox).data();
+      for (int ky = 0; ky < conv.kernel; ++ky) {
+        const int iy = oy * conv.stride - conv.padding + ky;
+        if (iy < 0 || iy >= x.height) continue;
+        for (int kx = 0; kx < conv.kernel; ++kx) {
+          const int ix = ox * conv.stride - conv.padding + kx;
+          if (ix < 0 || ix >= x.width) continue;
+          const float* src = x.pixels.row(iy * x.width + ix).data();
+          std::copy(src, src + conv.in, row + (ky * conv.kernel + kx) * conv.in);
+        }
+      }
+    }
+  }
+  return cols;
+}
+
+}  // namespace
+
+Conv2d load_conv_bn(const TensorMap& weights, const std::string& conv, const std::string& bn,
+                    int in, int out, int kernel, int stride, int padding) {
+  const int taps = kernel * kernel;
+  const RowMatrix raw = load_matrix(weights, conv + ".weight", out, in * taps);  // (in, ky, kx)
+  const Eigen::RowVectorXf gamma = load_vector(weights, bn + ".weight", out);
+  const Eigen::RowVectorXf beta = load_vector(weights, bn + ".bias", out);
+  const Eigen::RowVectorXf mean = load_vector(weights, bn + ".running_mean", out);
+  const Eigen::RowVectorXf var = load_vector(weights, bn + ".running_var", out);
+  Conv2d result{{RowMatrix(out, taps * in), Eigen::RowVectorXf(out)}, in, kernel, stride, padding};
+  for (int o = 0; o < out; ++o) {
+    const float scale = gamma[o] / std::sqrt(var[o] + kBatchNormEpsilon);
+    for (int c = 0; c < in; ++c) {
+      for (int t = 0; t < taps; ++t) result.linear.weight(o, t * in + c) = raw(o, c * taps + t);
+    }
+    result.linear.weight.row(o) *= scale;
+    result.linear.bias[o] = beta[o] - mean[o] * scale;
+  }
+  return result;
+}
+
+FeatureMap apply(const Conv2d& conv, const FeatureMap& x, int num_threads) {
+  FeatureMap y;
+  y.height = (x.height + 2 * conv.padding - conv.kernel) / conv.stride + 1;
+  y.width = (x.width + 2 * conv.padding - conv.kernel) / conv.stride + 1;
+  if (conv.kernel == 1 && conv.stride == 1 && conv.padding == 0) {
+    y.pixels = apply(conv.linear, x.pixels, num_threads);
+  } else {
+    y.pixels = apply(conv.linear, im2col(conv, x, y.height, y.width), num_threads);
+  }
+  return y;
+}
+
+void relu(FeatureMap& x) { x.pixels = x.pixels.cwiseMax(0.0f); }
+
+FeatureMap average_pool(const FeatureMap& x, int size) {
+  if (size == 1) return x;
+  FeatureMap y{x.height / size, x.width / size, RowMatrix()};
+  y.pixels = RowMatrix::Zero(y.height * y.width, x.pixels.cols());
+  for (int oy = 0; oy < y.height; ++oy) {
+    for (int ox = 0; ox < y.width; ++ox) {
+      auto out = y.pixels.row(oy * y.width + ox);
+      for (int dy = 0; dy < size; ++dy) {
+        for (int dx = 0; dx < size; ++dx)
+          out += x.pixels.row((oy * size + dy) * x.width + ox * size + dx);
+      }
+      out /= static_cast<float>(size * size);
+    }
+  }
+  return y;
+}
+
+}  // namespace vlpg

@@ -1,0 +1,41 @@
+#ifndef VLPG_CORE_PERCEPTION_CLIP_CLIP_CONV_H_
+#define VLPG_CORE_PERCEPTION_CLIP_CLIP_CONV_H_
+
+#include <string>
+
+#include "core/perception/clip/clip_ops.h"
+#include "core/perception/clip/safetensors.h"
+
+namespace vlpg {
+
+// A feature map, channels last: one row per pixel (row-major over height x width).
+struct FeatureMap {
+  int height = 0;
+  int width = 0;
+  RowMatrix pixels;  // height*width x channels.
+};
+
+// A square 2-D convolution with its eval-mode BatchNorm folded in (im2col + GEMM).
+struct Conv2d {
+  Linear linear;  // out x kernel*kernel*in, columns ordered (ky, kx, in).
+  int in = 0;
+  int kernel = 1;
+  int stride = 1;
+  int padding = 0;
+};
+
+// Loads the bias-free conv "<conv>.weight" (out x in x k x k) and folds the BatchNorm
+// "<bn>.{weight,bias,running_mean,running_var}" (eps 1e-5) into it.
+Conv2d load_conv_bn(const TensorMap& weights, const std::string& conv, const std::string& bn,
+                    int in, int out, int kernel, int stride, int padding);
+
+// 'conv' applied to 'x'.
+FeatureMap apply(const Conv2d& conv, const FeatureMap& x, int num_threads);
+// max(x, 0) in place.
+void relu(FeatureMap& x);
+// nn.AvgPool2d('size') (stride 'size', no padding, floor).
+FeatureMap average_pool(const FeatureMap& x, int size);
+
+}  // namespace vlpg
+
+#endif  // VLPG_CORE_PERCEPTION_CLIP_CLIP_CONV_H_

@@ -1,0 +1,57 @@
+#ifndef VLPG_CORE_PERCEPTION_CLIP_CLIP_OPS_H_
+#define VLPG_CORE_PERCEPTION_CLIP_CLIP_OPS_H_
+
+#include <Eigen/Core>
+#include <functional>
+#include <string>
+
+#include "core/perception/clip/safetensors.h"
+
+namespace vlpg {
+
+// Activations: one row per token (or pixel), one column per channel.
+using RowMatrix = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+// y = x * weight^T + bias, PyTorch's nn.Linear; 'weight' is out x in, 'bias' may be empty.
+struct Linear {
+  RowMatrix weight;
+  Eigen::RowVectorXf bias;
+};
+
+// PyTorch's nn.LayerNorm over the channels (eps 1e-5), computed in float32.
+struct LayerNorm {
+  Eigen::RowVectorXf weight;
+  Eigen::RowVectorXf bias;
+};
+
+// Runs fn(begin, end) over [0, count) split into at most 'num_threads' contiguous chunks, the
+// first on the calling thread. Each chunk must write disjoint memory.
+void parallel_for(int num_threads, int count, const std::function<void(int, int)>& fn);
+
+// 'linear' applied to each row of 'x', output columns split over 'num_threads'.
+RowMatrix apply(const Linear& linear, const RowMatrix& x, int num_threads);
+// 'norm' applied to each row of 'x'.
+RowMatrix apply(const LayerNorm& norm, const RowMatrix& x);
+// x * sigmoid(1.702 x), CLIP's QuickGELU, in place.
+void quick_gelu(RowMatrix& x);
+
+// Scaled dot-product attention of 'q' (Tq x W) over 'k' and 'v' (Tk x W), split into 'heads'
+// heads of W / heads channels; 'causal' lets query i see keys 0..i only. Returns Tq x W.
+RowMatrix multi_head_attention(const Eigen::Ref<const RowMatrix>& q,
+                               const Eigen::Ref<const RowMatrix>& k,
+                               const Eigen::Ref<const RowMatrix>& v, int heads, bool causal,
+                               int num_threads);
+
+// The tensor 'name' of 'weights' as a rows x cols matrix (rows * cols values of any shape).
+RowMatrix load_matrix(const TensorMap& weights, const std::string& name, int rows, int cols);
+// The tensor 'name' of 'weights', checked to have 'size' values, as a row vector.
+Eigen::RowVectorXf load_vector(const TensorMap& weights, const std::string& name, int size);
+// "<prefix>.weight" (out x in) and, if 'with_bias', "<prefix>.bias".
+Linear load_linear(const TensorMap& weights, const std::string& prefix, int in, int out,
+                   bool with_bias = true);
+// "<prefix>.weight" and "<prefix>.bias" of length 'width'.
+LayerNorm load_layer_norm(const TensorMap& weights, const std::string& prefix, int width);
+
+}  // namespace vlpg
+
+#endif  // VLPG_CORE_PERCEPTION_CLIP_CLIP_OPS_H_

@@ -1,0 +1,43 @@
+#include "core/perception/clip/clip_text_transformer.h"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+
+namespace vlpg {
+
+ClipTextTransformer::ClipTextTransformer(const TensorMap& weights, const ClipConfig& config)
+    : context_length_(config.context_length),
+      token_embedding_(load_matrix(weights, "token_embedding.weight", config.vocab_size,
+                                   config.transformer_width)),
+      positional_embedding_(load_matrix(weights, "positional_embedding", config.context_length,
+                                        config.transformer_width)),
+      transformer_(weights, "transformer.", config.transformer_width, config.transformer_layers,
+                   config.transformer_heads),
+      ln_final_(load_layer_norm(weights, "ln_final", config.transformer_width)),
+      text_projection_(
+          load_matrix(weights, "text_projection", config.transformer_width, config.embed_dim)) {}
+
+Eigen::VectorXf ClipTextTransformer::encode(const std::vector<int>& tokens, int num_threads) const {
+  if (static_cast<int>(tokens.size()) != context_length_) {
+    throw std::invalid_argument("CLIP text of " + std::to_string(tokens.size()) +
+                                " tokens; the model needs exactly " +
+                                std::to_string(context_length_));
+  }
+  for (const int id : tokens) {
+    if (id < 0 || id >= token_embedding_.rows()) {
+      throw std::invalid_argument("CLIP token id " + std::to_string(id) +
+                                  " outside the vocabulary of " +
+                                  std::to_string(token_embedding_.rows()));
+    }
+  }
+  const auto end = static_cast<int>(std::max_element(tokens.begin(), tokens.end()) -
+                                    tokens.begin());  // First maximum, as torch.argmax.
+  RowMatrix x(end + 1, token_embedding_.cols());
+  for (int i = 0; i <= end; ++i) x.row(i) = token_embedding_.row(tokens[i]);
+  x += positional_embedding_.topRows(end + 1);
+  x = transformer_.forward(std::move(x), true, num_threads);
+  return (apply(ln_final_, x.bottomRows(1)) * text_projection_).transpose();
+}
+
+}  // namespace vlpg

@@ -1,0 +1,35 @@
+#ifndef VLPG_CORE_PERCEPTION_CLIP_CLIP_TEXT_TRANSFORMER_H_
+#define VLPG_CORE_PERCEPTION_CLIP_CLIP_TEXT_TRANSFORMER_H_
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "core/perception/clip/clip_config.h"
+#include "core/perception/clip/clip_ops.h"
+#include "core/perception/clip/clip_transformer.h"
+
+namespace vlpg {
+
+// CLIP's text tower: token and position embeddings, a causal transformer, ln_final at the end
+// token (the highest id, as the reference's argmax), and the text projection.
+class ClipTextTransformer {
+ public:
+  ClipTextTransformer(const TensorMap& weights, const ClipConfig& config);
+
+  // The unnormalised embedding of 'tokens' (context_length ids: start, BPE ids, end, zeros).
+  // Only positions up to the end token are computed: the causal mask makes later ones irrelevant
+  // to it. Throws std::invalid_argument on a wrong length or an id outside the vocabulary.
+  Eigen::VectorXf encode(const std::vector<int>& tokens, int num_threads) const;
+
+ private:
+  int context_length_;
+  RowMatrix token_embedding_;       // vocab x width.
+  RowMatrix positional_embedding_;  // context x width.
+  ClipTransformer transformer_;
+  LayerNorm ln_final_;
+  RowMatrix text_projection_;  // width x embed_dim.
+};
+
+}  // namespace vlpg
+
+#endif  // VLPG_CORE_PERCEPTION_CLIP_CLIP_TEXT_TRANSFORMER_H_

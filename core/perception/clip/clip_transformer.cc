@@ -1,0 +1,49 @@
+#include "core/perception/clip/clip_transformer.h"
+
+#include <utility>
+
+namespace vlpg {
+
+ClipTransformer::ClipTransformer(const TensorMap& weights, const std::string& prefix, int width,
+                                 int layers, int heads)
+    : width_(width), heads_(heads) {
+  for (int i = 0; i < layers; ++i) {
+    const std::string p = prefix + "resblocks." + std::to_string(i) + ".";
+    blocks_.push_back(ResidualAttentionBlock{
+        load_layer_norm(weights, p + "ln_1", width),
+        Linear{load_matrix(weights, p + "attn.in_proj_weight", 3 * width, width),
+               load_vector(weights, p + "attn.in_proj_bias", 3 * width)},
+        load_linear(weights, p + "attn.out_proj", width, width),
+        load_layer_norm(weights, p + "ln_2", width),
+        load_linear(weights, p + "mlp.c_fc", width, 4 * width),
+        load_linear(weights, p + "mlp.c_proj", 4 * width, width)});
+  }
+}
+
+RowMatrix ClipTransformer::attention(const ResidualAttentionBlock& block, const RowMatrix& x,
+                                     bool causal, int num_threads) const {
+  const RowMatrix qkv = apply(block.in_proj, apply(block.ln_1, x), num_threads);
+  const RowMatrix heads = multi_head_attention(qkv.leftCols(width_), qkv.middleCols(width_, width_),
+                                               qkv.rightCols(width_), heads_, causal, num_threads);
+  return apply(block.out_proj, heads, num_threads);
+}
+
+RowMatrix ClipTransformer::forward(RowMatrix x, bool causal, int num_threads, int end_layer) const {
+  for (int i = 0; i < end_layer; ++i) {
+    const ResidualAttentionBlock& block = blocks_[i];
+    x += attention(block, x, causal, num_threads);
+    RowMatrix hidden = apply(block.c_fc, apply(block.ln_2, x), num_threads);
+    quick_gelu(hidden);
+    x += apply(block.c_proj, hidden, num_threads);
+  }
+  return x;
+}
+
+RowMatrix ClipTransformer::value_path(const RowMatrix& x, int layer, int num_threads) const {
+  const ResidualAttentionBlock& block = blocks_[layer];
+  RowMatrix values = apply(block.ln_1, x) * block.in_proj.weight.bottomRows(width_).transpose();
+  values.rowwise() += block.in_proj.bias.tail(width_);
+  return apply(block.out_proj, values, num_threads);
+}
+
+}  // namespace vlpg

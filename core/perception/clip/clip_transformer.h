@@ -1,0 +1,54 @@
+#ifndef VLPG_CORE_PERCEPTION_CLIP_CLIP_TRANSFORMER_H_
+#define VLPG_CORE_PERCEPTION_CLIP_CLIP_TRANSFORMER_H_
+
+#include <string>
+#include <vector>
+
+#include "core/perception/clip/clip_ops.h"
+#include "core/perception/clip/safetensors.h"
+
+namespace vlpg {
+
+// One pre-norm residual block of CLIP: x += attn(ln_1(x)); x += mlp(ln_2(x)), with a
+// QuickGELU MLP of 4 x width.
+struct ResidualAttentionBlock {
+  LayerNorm ln_1;
+  Linear in_proj;   // 3 width x width: query, key and value projections stacked.
+  Linear out_proj;  // width x width.
+  LayerNorm ln_2;
+  Linear c_fc;    // 4 width x width.
+  Linear c_proj;  // width x 4 width.
+};
+
+// The stack of residual attention blocks shared by the ViT image tower and the text tower.
+class ClipTransformer {
+ public:
+  // Loads blocks "<prefix>resblocks.N." for N in [0, 'layers') of 'width' channels.
+  ClipTransformer(const TensorMap& weights, const std::string& prefix, int width, int layers,
+                  int heads);
+
+  // Runs blocks [0, 'end_layer') over 'x' (tokens x width); 'causal' masks later tokens.
+  RowMatrix forward(RowMatrix x, bool causal, int num_threads, int end_layer) const;
+  RowMatrix forward(RowMatrix x, bool causal, int num_threads) const {
+    return forward(std::move(x), causal, num_threads, layers());
+  }
+
+  // The value path of block 'layer' (out_proj(v(ln_1(x)))) without residual or MLP, MaskCLIP's
+  // dense features: each token's output depends on that token only.
+  RowMatrix value_path(const RowMatrix& x, int layer, int num_threads) const;
+
+  int layers() const { return static_cast<int>(blocks_.size()); }
+  int width() const { return width_; }
+
+ private:
+  RowMatrix attention(const ResidualAttentionBlock& block, const RowMatrix& x, bool causal,
+                      int num_threads) const;
+
+  int width_;
+  int heads_;
+  std::vector<ResidualAttentionBlock> blocks_;
+};
+
+}  // namespace vlpg
+
+#endif  // VLPG_CORE_PERCEPTION_CLIP_CLIP_TRANSFORMER_H_

@@ -1,0 +1,62 @@
+#include "core/perception/clip/clip_vision_transformer.h"
+
+#include <algorithm>
+#include <cassert>
+
+namespace vlpg {
+
+ClipVisionTransformer::ClipVisionTransformer(const TensorMap& weights, const ClipConfig& config)
+    : resolution_(config.image_resolution),
+      patch_(config.vision_patch_size),
+      grid_(config.image_resolution / config.vision_patch_size),
+      conv1_{load_matrix(weights, "visual.conv1.weight", config.vision_width, 3 * patch_ * patch_),
+             {}},
+      class_embedding_(load_vector(weights, "visual.class_embedding", config.vision_width)),
+      positional_embedding_(load_matrix(weights, "visual.positional_embedding", 1 + grid_ * grid_,
+                                        config.vision_width)),
+      ln_pre_(load_layer_norm(weights, "visual.ln_pre", config.vision_width)),
+      transformer_(weights, "visual.transformer.", config.vision_width, config.vision_layers,
+                   config.vision_heads),
+      ln_post_(load_layer_norm(weights, "visual.ln_post", config.vision_width)),
+      proj_(load_matrix(weights, "visual.proj", config.vision_width, config.embed_dim)) {}
+
+RowMatrix ClipVisionTransformer::embed(const ClipImage& image, int num_threads) const {
+  assert(image.resolution == resolution_);
+  // One row per patch, columns ordered (channel, y, x) as conv1's weight.
+  RowMatrix patches(grid_ * grid_, 3 * patch_ * patch_);
+  for (int gy = 0; gy < grid_; ++gy) {
+    for (int gx = 0; gx < grid_; ++gx) {
+      float* row = patches.row(gy * grid_ + gx).data();
+      for (int c = 0; c < 3; ++c) {
+        for (int y = 0; y < patch_; ++y) {
+          const float* src =
+              &image.chw[(static_cast<size_t>(c) * resolution_ + gy * patch_ + y) * resolution_ +
+                         gx * patch_];
+          std::copy(src, src + patch_, row + (c * patch_ + y) * patch_);
+        }
+      }
+    }
+  }
+  RowMatrix tokens(1 + grid_ * grid_, class_embedding_.size());
+  tokens.row(0) = class_embedding_;
+  tokens.bottomRows(grid_ * grid_) = apply(conv1_, patches, num_threads);
+  tokens += positional_embedding_;
+  return apply(ln_pre_, tokens);
+}
+
+Eigen::VectorXf ClipVisionTransformer::encode(const ClipImage& image, int num_threads) const {
+  const RowMatrix tokens = transformer_.forward(embed(image, num_threads), false, num_threads);
+  const RowMatrix class_token = apply(ln_post_, tokens.topRows(1));
+  return (class_token * proj_).transpose();
+}
+
+RowMatrix ClipVisionTransformer::dense_features(const ClipImage& image, int num_threads) const {
+  const int last = transformer_.layers() - 1;
+  const RowMatrix tokens =
+      transformer_.forward(embed(image, num_threads), false, num_threads, last);
+  const RowMatrix values =
+      transformer_.value_path(tokens.bottomRows(grid_ * grid_), last, num_threads);
+  return apply(ln_post_, values) * proj_;
+}
+
+}  // namespace vlpg

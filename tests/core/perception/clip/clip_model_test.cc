@@ -1,0 +1,127 @@
+#include "core/perception/clip/clip_model.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace vlpg {
+namespace {
+
+const std::string kTinyDir = std::string(VLPG_SHARED_DIR) + "/clip/tiny/";
+constexpr int kTinyTextHeads = 2;  // transformer_heads in the tiny references' config.
+
+nlohmann::json read_reference(const std::string& arch) {
+  std::ifstream file(kTinyDir + arch + "_reference.json");
+  return nlohmann::json::parse(file);
+}
+
+ClipImage image_from(const nlohmann::json& chw) {
+  ClipImage image;
+  image.resolution = static_cast<int>(chw[0].size());
+  for (const auto& channel : chw) {
+    for (const auto& row : channel) {
+      for (const auto& value : row) image.chw.push_back(value.get<float>());
+    }
+  }
+  return image;
+}
+
+float max_abs_error(const Eigen::VectorXf& actual, const nlohmann::json& expected) {
+  EXPECT_EQ(actual.size(), static_cast<Eigen::Index>(expected.size()));
+  float error = 0.0f;
+  for (Eigen::Index i = 0; i < actual.size(); ++i) {
+    error = std::max(error, std::abs(actual[i] - expected[i].get<float>()));
+  }
+  return error;
+}
+
+class ClipModelReferenceTest : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ClipModelReferenceTest, InfersTheReferenceConfig) {
+  const nlohmann::json reference = read_reference(GetParam());
+  const nlohmann::json& expected = reference["config"];
+  const ClipModel model =
+      ClipModel::load(kTinyDir + GetParam() + ".safetensors", {1, kTinyTextHeads});
+  const ClipConfig& config = model.config();
+  EXPECT_EQ(config.vision_is_vit, GetParam() == "vit");
+  EXPECT_EQ(config.arch(), GetParam());
+  EXPECT_EQ(config.embed_dim, expected["embed_dim"].get<int>());
+  EXPECT_EQ(config.image_resolution, expected["image_resolution"].get<int>());
+  EXPECT_EQ(config.vision_width, expected["vision_width"].get<int>());
+  if (config.vision_is_vit) {
+    EXPECT_EQ(config.vision_layers, expected["vision_layers"].get<int>());
+    EXPECT_EQ(config.vision_patch_size, expected["vision_patch_size"].get<int>());
+  } else {
+    for (int stage = 0; stage < 4; ++stage) {
+      EXPECT_EQ(config.resnet_layers[stage], expected["vision_layers"][stage].get<int>());
+    }
+  }
+  EXPECT_EQ(config.context_length, expected["context_length"].get<int>());
+  EXPECT_EQ(config.vocab_size, expected["vocab_size"].get<int>());
+  EXPECT_EQ(config.transformer_width, expected["transformer_width"].get<int>());
+  EXPECT_EQ(config.transformer_heads, expected["transformer_heads"].get<int>());
+  EXPECT_EQ(config.transformer_layers, expected["transformer_layers"].get<int>());
+  EXPECT_FLOAT_EQ(model.logit_scale(), 100.0f);
+}
+
+TEST_P(ClipModelReferenceTest, ReproducesFeaturesAndLogits) {
+  const nlohmann::json reference = read_reference(GetParam());
+  const float tolerance = reference["tolerance"].get<float>();
+  for (const int threads : {1, 2}) {
+    const ClipModel model =
+        ClipModel::load(kTinyDir + GetParam() + ".safetensors", {threads, kTinyTextHeads});
+    std::vector<Eigen::VectorXf> images, texts;
+    float image_error = 0.0f, text_error = 0.0f, logit_error = 0.0f;
+    for (size_t i = 0; i < reference["images_nchw"].size(); ++i) {
+      images.push_back(model.encode_image(image_from(reference["images_nchw"][i])));
+      image_error =
+          std::max(image_error, max_abs_error(images.back(), reference["image_features"][i]));
+    }
+    for (size_t t = 0; t < reference["tokens"].size(); ++t) {
+      texts.push_back(model.encode_text(reference["tokens"][t].get<std::vector<int>>()));
+      text_error = std::max(text_error, max_abs_error(texts.back(), reference["text_features"][t]));
+    }
+    for (size_t i = 0; i < images.size(); ++i) {
+      for (size_t t = 0; t < texts.size(); ++t) {
+        const float logit = model.logit_scale() * images[i].normalized().dot(texts[t].normalized());
+        logit_error = std::max(logit_error,
+                               std::abs(logit - reference["logits_per_image"][i][t].get<float>()));
+      }
+    }
+    std::cout << GetParam() << " threads=" << threads << " max abs error: image " << image_error
+              << ", text " << text_error << ", logits " << logit_error << "\n";
+    EXPECT_LE(image_error, tolerance);
+    EXPECT_LE(text_error, tolerance);
+    EXPECT_LE(logit_error, tolerance);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(TinyModels, ClipModelReferenceTest, ::testing::Values("vit", "resnet"));
+
+TEST(ClipModelTest, TextWidthWithoutWholeHeadsIsRejected) {
+  // The tiny text width 32 gives 32 / 64 = 0 heads by build_model's rule.
+  EXPECT_THROW(ClipModel::load(kTinyDir + "vit.safetensors", {1, 0}), ClipConfigError);
+  EXPECT_THROW(ClipModel::load(kTinyDir + "vit.safetensors", {1, 3}), ClipConfigError);
+}
+
+TEST(ClipModelTest, RejectsBadOptionsAndInputs) {
+  EXPECT_THROW(ClipModel::load(kTinyDir + "vit.safetensors", {0, kTinyTextHeads}),
+               std::invalid_argument);
+  const ClipModel model = ClipModel::load(kTinyDir + "vit.safetensors", {1, kTinyTextHeads});
+  EXPECT_THROW(model.encode_image(ClipImage{16, std::vector<float>(3 * 16 * 16)}),
+               std::invalid_argument);
+  EXPECT_THROW(model.encode_text({49406, 49407}), std::invalid_argument);
+  std::vector<int> tokens(77, 0);
+  tokens[0] = 49406;
+  tokens[1] = 49408;  // Outside the vocabulary.
+  EXPECT_THROW(model.encode_text(tokens), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace vlpg
