@@ -12,7 +12,7 @@ void register_system_routes(http::Router& router, ServeContext& context) {
   const std::shared_ptr<http::StreamHub> hub = context.hub;
   metrics.gauge_callback("vlpg_graph_nodes", "Live nodes of the pose graph in memory.",
                          [&graph] { return static_cast<double>(graph.size()); });
-  metrics.gauge_callback("vlpg_ws_clients", "Connected dashboard stream clients.",
+  metrics.gauge_callback("vlpg_ws_clients", "Connected stream clients (dashboard and Foxglove).",
                          [hub] { return static_cast<double>(hub->clients()); });
   for (std::size_t i = 0; i < http::kStreamTopicCount; ++i) {
     const auto topic = static_cast<http::StreamTopic>(i);

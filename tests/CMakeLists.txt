@@ -81,3 +81,26 @@ if(VLPG_NODE AND VLPG_NPM AND VLPG_CHROMIUM)
 else()
   message(STATUS "dashboard_e2e skipped: needs node, npm and chromium (docker/install-deps.sh)")
 endif()
+
+# The Foxglove WebSocket endpoint (tests/foxglove) with Foxglove's own client and schemas from
+# npm (@foxglove/ws-protocol, @foxglove/schemas, ajv, ws; exact versions in the lockfile),
+# against the real `vlpg-nav serve` at the default simulation rate; RUN_SERIAL as the dashboard
+# test (the robot runs in real time). It prints the bytes/s of every channel.
+if(VLPG_NODE AND VLPG_NPM)
+  set(VLPG_FOXGLOVE_DIR ${CMAKE_CURRENT_BINARY_DIR}/foxglove)
+  configure_file(foxglove/package.json ${VLPG_FOXGLOVE_DIR}/package.json COPYONLY)
+  configure_file(foxglove/package-lock.json ${VLPG_FOXGLOVE_DIR}/package-lock.json COPYONLY)
+  add_test(NAME foxglove_e2e_npm_ci
+           COMMAND ${VLPG_NPM} ci --no-audit --no-fund --ignore-scripts
+           WORKING_DIRECTORY ${VLPG_FOXGLOVE_DIR})
+  set_tests_properties(foxglove_e2e_npm_ci PROPERTIES LABELS e2e TIMEOUT 300
+                       FIXTURES_SETUP foxglove_e2e_deps)
+  add_test(NAME foxglove_e2e
+           COMMAND ${VLPG_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/foxglove/foxglove_test.mjs
+                   $<TARGET_FILE:vlpg-nav>)
+  set_tests_properties(foxglove_e2e PROPERTIES LABELS e2e TIMEOUT 900 RUN_SERIAL TRUE
+                       FIXTURES_REQUIRED foxglove_e2e_deps
+                       ENVIRONMENT "VLPG_SOURCE_DIR=${PROJECT_SOURCE_DIR};VLPG_FOXGLOVE_NODE_MODULES=${VLPG_FOXGLOVE_DIR}/node_modules")
+else()
+  message(STATUS "foxglove_e2e skipped: needs node and npm (docker/install-deps.sh)")
+endif()

@@ -22,6 +22,7 @@ void StreamHub::publish(StreamTopic topic, const nlohmann::json& data) {
     throw std::invalid_argument(std::string("StreamHub::publish: topic '") + to_string(topic) +
                                 "' is sequenced; pass a seq");
   }
+  notify_observers(topic, std::nullopt, data);
   const nlohmann::json envelope = {{"topic", to_string(topic)}, {"data", data}};
   broadcast(topic, std::make_shared<const std::string>(envelope.dump()));
 }
@@ -31,6 +32,7 @@ void StreamHub::publish(StreamTopic topic, std::uint64_t seq, const nlohmann::js
     throw std::invalid_argument(std::string("StreamHub::publish: topic '") + to_string(topic) +
                                 "' is latest-only; it takes no seq");
   }
+  notify_observers(topic, seq, data);
   const nlohmann::json envelope = {{"topic", to_string(topic)}, {"seq", seq}, {"data", data}};
   broadcast(topic, std::make_shared<const std::string>(envelope.dump()));
 }
@@ -50,7 +52,27 @@ void StreamHub::broadcast(StreamTopic topic, std::shared_ptr<const std::string> 
   }
 }
 
+void StreamHub::add_observer(const std::shared_ptr<StreamObserver>& observer) {
+  const std::lock_guard lock(mutex_);
+  observers_.push_back(observer);
+}
+
+std::vector<std::shared_ptr<StreamObserver>> StreamHub::live_observers() const {
+  std::vector<std::shared_ptr<StreamObserver>> live;
+  const std::lock_guard lock(mutex_);
+  for (const auto& weak : observers_) {
+    if (auto observer = weak.lock()) live.push_back(std::move(observer));
+  }
+  return live;
+}
+
+void StreamHub::notify_observers(StreamTopic topic, std::optional<std::uint64_t> seq,
+                                 const nlohmann::json& data) {
+  for (const auto& observer : live_observers()) observer->on_publish(topic, seq, data);
+}
+
 void StreamHub::close_all() {
+  for (const auto& observer : live_observers()) observer->close_all();
   std::vector<std::weak_ptr<WebsocketSession>> snapshot;
   {
     const std::lock_guard lock(mutex_);
@@ -62,8 +84,10 @@ void StreamHub::close_all() {
 }
 
 std::size_t StreamHub::clients() const {
+  std::size_t observed = 0;
+  for (const auto& observer : live_observers()) observed += observer->clients();
   const std::lock_guard lock(mutex_);
-  return sessions_.size();
+  return sessions_.size() + observed;
 }
 
 std::uint64_t StreamHub::dropped(StreamTopic topic) const {

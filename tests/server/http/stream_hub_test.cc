@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
+#include <vector>
 
 #include "server/http/http_server.h"
 #include "tests/api/api_client.h"
@@ -142,6 +143,46 @@ TEST_F(StreamHubTest, ShutdownClosesClientsWithGoingAway) {
   server_->stop();
   EXPECT_FALSE(client.read(milliseconds(5000)));
   EXPECT_EQ(client.close_code(), 1001);
+}
+
+// What the Foxglove bridge relies on: every publish as JSON with its seq, its clients counted
+// (frames are rendered only while someone watches), shutdown passed on, no ownership.
+class RecordingObserver : public StreamObserver {
+ public:
+  void on_publish(StreamTopic topic, std::optional<std::uint64_t> seq, const json& data) override {
+    seen.push_back({topic, seq, data});
+  }
+  std::size_t clients() const override { return 3; }
+  void close_all() override { ++closed; }
+
+  struct Seen {
+    StreamTopic topic;
+    std::optional<std::uint64_t> seq;
+    json data;
+  };
+  std::vector<Seen> seen;
+  int closed = 0;
+};
+
+TEST(StreamHubObserverTest, ObserversSeeEveryPublishAndCountAsClients) {
+  StreamHub hub(StreamHubOptions{});
+  auto observer = std::make_shared<RecordingObserver>();
+  hub.add_observer(observer);
+  hub.publish(StreamTopic::kPose, json{{"x", 1}});
+  hub.publish(StreamTopic::kEvents, 7, json{{"type", "accepted"}});
+  ASSERT_EQ(observer->seen.size(), 2u);
+  EXPECT_EQ(observer->seen[0].topic, StreamTopic::kPose);
+  EXPECT_EQ(observer->seen[0].seq, std::nullopt);
+  EXPECT_EQ(observer->seen[1].seq, 7u);
+  EXPECT_EQ(observer->seen[1].data["type"], "accepted");
+  EXPECT_EQ(hub.clients(), 3u);
+  hub.close_all();
+  EXPECT_EQ(observer->closed, 1);
+  const std::weak_ptr<RecordingObserver> weak = observer;
+  observer.reset();
+  EXPECT_TRUE(weak.expired());                      // The hub does not keep it alive...
+  hub.publish(StreamTopic::kPose, json{{"x", 2}});  // ...and publishes on without it.
+  EXPECT_EQ(hub.clients(), 0u);
 }
 
 }  // namespace
