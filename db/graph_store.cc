@@ -125,6 +125,18 @@ GraphInfo GraphStore::graph_info(GraphId graph) {
   return info;
 }
 
+std::vector<GraphInfo> GraphStore::graphs_of_site(SiteId site) {
+  Statement query =
+      db_.prepare("SELECT id, encoder_id, dim FROM graphs WHERE site_id = ?1 ORDER BY id");
+  query.bind(1, site.value);
+  std::vector<GraphInfo> out;
+  while (query.step()) {
+    out.push_back({GraphId{query.column_int64(0)}, site, query.column_text(1),
+                   static_cast<int>(query.column_int64(2))});
+  }
+  return out;
+}
+
 void GraphStore::insert_node(GraphId graph, const Node& node, std::span<const float> embedding) {
   const NodeWrite write{node, embedding};
   insert_nodes(graph, std::span(&write, 1));
@@ -136,7 +148,20 @@ void GraphStore::insert_nodes(GraphId graph, std::span<const NodeWrite> batch) {
   for (const NodeWrite& write : batch) check_node(write.node, write.embedding, info.dim);
   Transaction transaction(db_);
   insert_node_rows(info, batch);
+  bump_revision(graph);
   transaction.commit();
+}
+
+void GraphStore::bump_revision(GraphId graph) {
+  Statement update = db_.prepare("UPDATE graphs SET revision = revision + 1 WHERE id = ?1");
+  update.bind(1, graph.value).run();
+}
+
+std::int64_t GraphStore::revision(GraphId graph) {
+  graph_info(graph);
+  Statement query = db_.prepare("SELECT revision FROM graphs WHERE id = ?1");
+  query.bind(1, graph.value).step();
+  return query.column_int64(0);
 }
 
 void GraphStore::insert_node_rows(const GraphInfo& info, std::span<const NodeWrite> batch) {
@@ -207,26 +232,33 @@ void GraphStore::update_poses(GraphId graph, std::span<const std::pair<NodeId, P
     }
     update.reset();
   }
+  bump_revision(graph);
   transaction.commit();
 }
 
 void GraphStore::retire_node(GraphId graph, NodeId node) {
   graph_info(graph);
+  Transaction transaction(db_);
   Statement update =
       db_.prepare("UPDATE nodes SET retired = 1 WHERE graph_id = ?1 AND node_id = ?2");
   update.bind(1, graph.value).bind(2, node).run();
   if (db_.changes() == 0) {
     throw DbError(DbErrorCode::kUnknownNode, "cannot retire unknown " + node_name(graph, node));
   }
+  bump_revision(graph);
+  transaction.commit();
 }
 
 void GraphStore::delete_node(GraphId graph, NodeId node) {
   graph_info(graph);
+  Transaction transaction(db_);
   Statement remove = db_.prepare("DELETE FROM nodes WHERE graph_id = ?1 AND node_id = ?2");
   remove.bind(1, graph.value).bind(2, node).run();
   if (db_.changes() == 0) {
     throw DbError(DbErrorCode::kUnknownNode, "cannot delete unknown " + node_name(graph, node));
   }
+  bump_revision(graph);
+  transaction.commit();
 }
 
 std::int64_t GraphStore::node_count(GraphId graph) {

@@ -9,6 +9,7 @@
 #include <string_view>
 #include <unordered_map>
 #include <utility>
+#include <vector>
 
 #include "core/geometry/pose2.h"
 #include "core/graph/pose_graph.h"
@@ -50,6 +51,8 @@ class GraphStore {
   // kUnknownSite, kUnknownEncoder.
   GraphId ensure_graph(SiteId site, std::string_view encoder_id);
   GraphInfo graph_info(GraphId graph);  // kUnknownGraph.
+  // Every graph of 'site' (one per encoder), by id.
+  std::vector<GraphInfo> graphs_of_site(SiteId site);
 
   // kUnknownGraph, kWrongDim, kNonFinitePose, kNonFiniteEmbedding, kZeroEmbedding,
   // kDuplicateNode. 'embedding' is stored exactly as given (not normalized).
@@ -66,6 +69,10 @@ class GraphStore {
   void retire_node(GraphId graph, NodeId node);
   // Hard delete of the row and (cascade) its edges. kUnknownNode.
   void delete_node(GraphId graph, NodeId node);
+
+  // Changes of the graph's nodes so far (inserts, pose updates, retirements, deletions), kept
+  // in the same transaction as each change; it survives restarts.
+  std::int64_t revision(GraphId graph);
 
   // Nodes load_graph() would return (retired ones excluded).
   std::int64_t node_count(GraphId graph);
@@ -89,6 +96,7 @@ class GraphStore {
  private:
   explicit GraphStore(Database db) : db_(std::move(db)) {}
   void insert_node_rows(const GraphInfo& info, std::span<const NodeWrite> batch);
+  void bump_revision(GraphId graph);  // Inside the caller's transaction.
   bool node_exists(GraphId graph, NodeId node);
 
   Database db_;

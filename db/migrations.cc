@@ -101,9 +101,16 @@ CREATE TABLE mission_events (
 CREATE INDEX mission_events_mission ON mission_events(mission_id, seq);
 )sql";
 
-constexpr std::array<Migration, 2> kMigrations = {{
+// Schema v3: a graph's revision, bumped in the transaction of every change of its nodes, so
+// the "graph" stream's seq keeps increasing across restarts.
+constexpr std::string_view kSchemaV3 = R"sql(
+ALTER TABLE graphs ADD COLUMN revision INTEGER NOT NULL DEFAULT 0;
+)sql";
+
+constexpr std::array<Migration, 3> kMigrations = {{
     {1, "pose graph: sites, encoders, graphs, nodes, edges, maps", kSchemaV1},
     {2, "missions and mission events", kSchemaV2},
+    {3, "graph revisions", kSchemaV3},
 }};
 
 constexpr std::string_view kCreateVersionTable = R"sql(

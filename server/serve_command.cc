@@ -4,8 +4,10 @@
 #include <memory>
 
 #include "core/map/map_io.h"
+#include "core/perception/clip/clip_encoder.h"
 #include "db/database.h"
 #include "server/explore_command.h"
+#include "server/foxglove/foxglove_endpoint.h"
 #include "server/http/http_server.h"
 #include "server/http/static_files.h"
 #include "server/serve_context.h"
@@ -58,13 +60,17 @@ MissionService::Hooks mission_hooks(const ServeOptions& options, GraphService& g
     });
     return r;
   };
-  hooks.offer_node = [&graph, &log](const NodeInput& input) {
-    try {
-      graph.insert_node(input);
-    } catch (const std::exception& e) {  // A view is not worth a mission; log and go on.
-      log.warn("a mission view was not added to the graph", {{"error", e.what()}});
-    }
-  };
+  // The simulator's views embed in the simulated encoder's space only; with CLIP the graph
+  // grows from the nodes robots POST.
+  if (!graph.embeds_images()) {
+    hooks.offer_node = [&graph, &log](const NodeInput& input) {
+      try {
+        graph.insert_node(input);
+      } catch (const std::exception& e) {  // A view is not worth a mission; log and go on.
+        log.warn("a mission view was not added to the graph", {{"error", e.what()}});
+      }
+    };
+  }
   hooks.with_store = [&graph](const std::function<void(MissionStore&)>& work) {
     graph.with_mission_store(work);
   };
@@ -104,7 +110,8 @@ int serve(const ServeOptions& options, http::JsonLog& log) {
                         {"world", options.world.string()},
                         {"web_root", options.web_root.string()},
                         {"auth", options.token.empty() ? "none" : "bearer"},
-                        {"robot", options.robot}});
+                        {"robot", options.robot},
+                        {"encoder", options.encoder}});
   auto hub =
       std::make_shared<http::StreamHub>(http::StreamHubOptions{options.ws_event_queue_limit});
   std::unique_ptr<GraphService> graph;
@@ -116,12 +123,27 @@ int serve(const ServeOptions& options, http::JsonLog& log) {
   } catch (const MapIoError& e) {
     log.error("cannot load the world's map", {{"error", e.what()}});
     return 2;
+  } catch (const EncoderMismatch& e) {
+    log.error("the graph was built with another encoder", {{"error", e.what()}});
+    return 2;
+  } catch (const SafetensorsError& e) {
+    log.error("cannot load the CLIP weights", {{"error", e.what()}});
+    return 2;
+  } catch (const ClipConfigError& e) {
+    log.error("the CLIP weights do not make a CLIP model", {{"error", e.what()}});
+    return 2;
+  } catch (const ClipTokenizerError& e) {
+    log.error("cannot load the CLIP vocabulary", {{"error", e.what()}});
+    return 2;
   }
   const GraphSummary summary = graph->summary();
   log.info("graph loaded", {{"site", summary.site},
                             {"encoder", summary.encoder_id},
                             {"nodes", summary.nodes},
                             {"edges", summary.edges}});
+  // Before the missions and the server, so it outlives their publishes and sessions.
+  const auto foxglove = foxglove::make_foxglove_bridge(options, *graph, log);
+  hub->add_observer(foxglove);
   http::MetricsRegistry metrics;
   ServeContext context{options, log, metrics, hub, *graph, {}};
   http::Router router(options.token);
@@ -140,6 +162,7 @@ int serve(const ServeOptions& options, http::JsonLog& log) {
   });
 
   http::HttpServer server(server_options(options), router, metrics, hub, log);
+  foxglove::add_foxglove_endpoint(server, foxglove, options);
   if (link) {
     robot::RobotSessionOptions robot_options;
     robot_options.read_message_max_bytes = options.robot_message_max_bytes;

@@ -1,10 +1,12 @@
 #include <chrono>
 #include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "server/http/api_error.h"
+#include "server/http/base64.h"
 #include "server/http/json_body.h"
 #include "server/serve_context.h"
 #include "server/serve_errors.h"
@@ -73,13 +75,36 @@ HttpResponse get_node(GraphService& graph, const RouteRequest& request) {
   return http::json_response(200, body);
 }
 
+// The node's embedding: given ("embedding"), or the robot's camera frame ("jpeg", base64)
+// embedded by the graph's encoder when it embeds images (CLIP).
+std::vector<float> node_embedding(const GraphService& graph, const json& body) {
+  const json* given = http::optional(body, "embedding");
+  const json* jpeg = http::optional(body, "jpeg");
+  if ((given == nullptr) == (jpeg == nullptr)) {
+    throw ApiError(400, given ? "invalid_value" : "missing_field",
+                   "give exactly one of embedding and jpeg", given ? "jpeg" : "embedding");
+  }
+  if (given) return http::embedding_value(*given, "embedding", graph.dim());
+  if (!graph.embeds_images()) {
+    throw ApiError(422, "no_image_encoder",
+                   "the service's encoder (" + graph.encoder_id() +
+                       ") cannot embed images; start it with --encoder clip, or post an embedding",
+                   "jpeg");
+  }
+  const auto bytes = http::base64_decode(http::string_value(*jpeg, "jpeg"));
+  if (!bytes) throw ApiError(422, "invalid_value", "jpeg is not valid base64", "jpeg");
+  const std::vector<unsigned char> buffer(bytes->begin(), bytes->end());
+  const cv::Mat image = buffer.empty() ? cv::Mat() : cv::imdecode(buffer, cv::IMREAD_COLOR);
+  if (image.empty()) throw ApiError(422, "invalid_image", "jpeg is not a decodable image", "jpeg");
+  return graph.embed_image(image);
+}
+
 HttpResponse insert_node(GraphService& graph, const RouteRequest& request) {
   const json body = http::parse_object_body(request.http);
-  http::expect_object(body, "", {"pose", "embedding", "stamp"});
+  http::expect_object(body, "", {"pose", "embedding", "jpeg", "stamp"});
   NodeInput input;
   input.pose = http::pose_value(http::required(body, "pose", ""), "pose");
-  const std::vector<float> embedding =
-      http::embedding_value(http::required(body, "embedding", ""), "embedding", graph.dim());
+  const std::vector<float> embedding = node_embedding(graph, body);
   input.embedding = embedding;
   const json* stamp = http::optional(body, "stamp");
   input.stamp_s = stamp ? http::finite_number(*stamp, "stamp") : wall_clock_s();

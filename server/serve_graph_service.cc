@@ -5,13 +5,16 @@
 #include <unordered_set>
 
 #include "core/graph/graph_error.h"
+#include "core/perception/clip/clip_encoder.h"
 #include "server/explore_command.h"
 #include "server/world_json.h"
 
 namespace vlpg::server {
 namespace {
 
-constexpr char kEncoderDescription[] = "simulated concept encoder (stand-in for CLIP, DESIGN.md)";
+constexpr char kSimEncoderDescription[] =
+    "simulated concept encoder (stand-in for CLIP, DESIGN.md)";
+constexpr char kClipEncoderDescription[] = "CLIP (openai/CLIP weights, C++ forward pass on Eigen)";
 constexpr char kMapName[] = "map";
 
 // The site of a world folder: its name, as `vlpg-nav explore` names it.
@@ -23,12 +26,25 @@ std::string site_name(const std::filesystem::path& world_dir) {
 
 nlohmann::json pose_json(const Pose2& p) { return {{"x", p.x}, {"y", p.y}, {"theta", p.theta}}; }
 
+std::shared_ptr<const Encoder> make_encoder(const ServeOptions& options, const World& world) {
+  if (options.encoder == "clip") {
+    ClipEncoderOptions clip;
+    clip.weights = options.clip_weights;
+    clip.vocab = options.clip_vocab;
+    clip.model.num_threads = options.clip_threads;
+    clip.model.text_heads = options.clip_text_heads;
+    return std::make_shared<const ClipEncoder>(clip);
+  }
+  return std::make_shared<const SimEncoder>(world.objects, SimEncoderOptions{});
+}
+
 }  // namespace
 
 GraphService::GraphService(const ServeOptions& options, std::shared_ptr<http::StreamHub> hub)
     : hub_(std::move(hub)),
       world_(load_world(options.world)),
-      encoder_(std::make_unique<SimEncoder>(world_.objects, SimEncoderOptions{})),
+      encoder_(make_encoder(options, world_)),
+      embeds_images_(options.encoder == "clip"),
       encoder_id_(encoder_->id()),
       other_prompt_(encoder_->encode_text("A photo of something else")),
       site_name_(site_name(options.world)) {
@@ -46,12 +62,16 @@ std::unique_ptr<GraphService> GraphService::open(const ServeOptions& options,
     GraphStoreOptions store_options;
     store_options.log_open = false;  // The "starting" log line names the SQLite version.
     s->store_.emplace(GraphStore::open(options.db, store_options));
-    s->store_->register_encoder(s->encoder_id_, s->encoder_->dim(), kEncoderDescription);
+    s->store_->register_encoder(
+        s->encoder_id_, s->encoder_->dim(),
+        s->embeds_images_ ? kClipEncoderDescription : kSimEncoderDescription);
     s->site_ = s->store_->ensure_site(s->site_name_);
     s->graph_id_ = s->store_->ensure_graph(s->site_, s->encoder_id_);
   };
   open_store();
-  if (s->store_->node_count(s->graph_id_) == 0 && options.explore_on_empty) {
+  s->refuse_other_encoders_graph();
+  // Exploring the simulated world gives the simulated encoder's embeddings only.
+  if (s->store_->node_count(s->graph_id_) == 0 && options.explore_on_empty && !s->embeds_images_) {
     log.info("graph is empty; exploring the world to build it",
              {{"world", options.world.string()}, {"db", options.db.string()}});
     s->store_.reset();  // The explorer opens the file's single writer itself.
@@ -76,8 +96,30 @@ std::unique_ptr<GraphService> GraphService::open(const ServeOptions& options,
   graph_options.novelty_eps = options.novelty_eps;
   s->graph_.emplace(s->store_->load_graph(s->graph_id_, graph_options));
   for (const Node& n : s->graph_->nodes()) s->next_id_ = std::max(s->next_id_, n.id + 1);
+  s->revision_ = static_cast<std::uint64_t>(s->store_->revision(s->graph_id_));
   s->size_ = s->graph_->size();
   return s;
+}
+
+void GraphService::refuse_other_encoders_graph() {
+  if (store_->node_count(graph_id_) > 0) return;
+  for (const GraphInfo& other : store_->graphs_of_site(site_)) {
+    if (other.encoder_id == encoder_id_) continue;
+    const std::int64_t nodes = store_->node_count(other.id);
+    if (nodes == 0) continue;
+    throw EncoderMismatch(store_->path().string() + " holds the graph of site '" + site_name_ +
+                          "' built with encoder '" + other.encoder_id + "' (" +
+                          std::to_string(nodes) + " nodes); this service embeds with '" +
+                          encoder_id_ +
+                          "', which cannot query it. Run with that encoder, or use another --db");
+  }
+}
+
+std::vector<float> GraphService::embed_image(const cv::Mat& image) const {
+  if (!embeds_images_) {
+    throw std::logic_error("the simulated encoder cannot embed camera frames (use --encoder clip)");
+  }
+  return encoder_->encode_image(image);
 }
 
 GraphSummary GraphService::summary() const {

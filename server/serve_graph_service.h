@@ -9,6 +9,7 @@
 #include <optional>
 #include <shared_mutex>
 #include <span>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -16,6 +17,7 @@
 #include "core/graph/pose_graph.h"
 #include "core/graph/viewpoint_query.h"
 #include "core/map/occupancy_grid.h"
+#include "core/perception/encoder.h"
 #include "core/sim/sim_encoder.h"
 #include "core/sim/world.h"
 #include "db/graph_store.h"
@@ -41,6 +43,12 @@ struct GraphSummary {
 // (COMMIT) and only then applied in memory, so a failed write leaves both unchanged; writers
 // are serialized, readers share a lock and never wait for a write's fsync. Each change is
 // published on the stream's "graph" topic (seq = revision). Thread-safe.
+// The store holds the site's graph under another encoder than the service's (exit code 2).
+class EncoderMismatch : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 class GraphService {
  public:
   // Opens the world, the encoder and the store of 'options'; explores the world into the
@@ -54,6 +62,12 @@ class GraphService {
   std::size_t size() const { return size_.load(std::memory_order_relaxed); }
   const std::string& encoder_id() const { return encoder_id_; }
   int dim() const { return encoder_->dim(); }
+  // Whether embed_image() works: with CLIP, not with the simulated encoder (it embeds what the
+  // simulator knows a view holds, not pixels).
+  bool embeds_images() const { return embeds_images_; }
+  // 'image' (8-bit BGR) embedded by the graph's encoder. Throws std::logic_error when
+  // !embeds_images().
+  std::vector<float> embed_image(const cv::Mat& image) const;
 
   // Live nodes by ascending id: 'limit' of them from 'offset', and how many there are.
   std::pair<std::vector<Node>, std::size_t> nodes(std::size_t offset, std::size_t limit) const;
@@ -89,13 +103,17 @@ class GraphService {
 
  private:
   GraphService(const ServeOptions& options, std::shared_ptr<http::StreamHub> hub);
+  // Throws EncoderMismatch when this encoder's graph is empty but the site has another
+  // encoder's graph with nodes (a service must not silently start over beside it).
+  void refuse_other_encoders_graph();
   NodeId allocate_node_id();  // Under store_mutex_: an id neither live nor a retired row.
   void publish(const nlohmann::json& change);  // Under store_mutex_, after a change.
   std::optional<Node> live_node(NodeId id) const;
 
   std::shared_ptr<http::StreamHub> hub_;
   World world_;
-  std::unique_ptr<SimEncoder> encoder_;
+  std::shared_ptr<const Encoder> encoder_;
+  bool embeds_images_ = false;  // CLIP: camera frames can be embedded; the simulator's: no.
   std::string encoder_id_;
   std::vector<float> other_prompt_;  // "A photo of something else".
   ViewpointQueryOptions query_options_;

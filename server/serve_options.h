@@ -44,7 +44,12 @@ struct ServeOptions {
   double sim_rate = 1.0;        // Simulated robot seconds per wall second, > 0 (1: real time).
   int mission_queue_limit = 4;  // Missions that may wait behind the running one, >= 0.
   bool next_cluster_fallback = true;  // Missions try the next-ranked cluster (ours), or not.
-  std::string robot = "sim";     // "sim": the in-process simulated robot; "remote": the robot link.
+  std::string encoder = "sim";        // "sim": the simulated concept encoder; "clip": CLIP weights.
+  std::filesystem::path clip_weights;  // encoder=clip: .safetensors (openai/CLIP names).
+  std::filesystem::path clip_vocab;    // encoder=clip: bpe_simple_vocab_16e6.txt.gz.
+  int clip_threads = 1;                // encoder=clip: threads of one forward pass, 1..64.
+  int clip_text_heads = 0;    // encoder=clip: text attention heads; 0: width / 64 (openai's rule).
+  std::string robot = "sim";  // "sim": the in-process simulated robot; "remote": the robot link.
   double robot_timeout_s = 5.0;  // A remote robot silent (pings included) this long is gone, > 0.
   std::size_t robot_message_max_bytes = 4 << 20;  // Largest robot-link message, >= 1024.
 

@@ -261,6 +261,30 @@ TEST_F(GraphStoreTest, RetireKeepsTheRowDeleteRemovesItAndItsEdges) {
   EXPECT_EQ(code_of([&] { store_.delete_node(graph_, 3); }), DbErrorCode::kUnknownNode);
 }
 
+TEST_F(GraphStoreTest, EveryChangeBumpsTheRevisionWhichSurvivesAReopen) {
+  EXPECT_EQ(store_.revision(graph_), 0);
+  insert(1);
+  insert(2);
+  insert(3);
+  EXPECT_EQ(store_.revision(graph_), 3);
+  const std::pair<NodeId, Pose2> moved{1, Pose2{1.0, 2.0, 0.0}};
+  store_.update_poses(graph_, std::span(&moved, 1));
+  store_.retire_node(graph_, 2);
+  store_.delete_node(graph_, 3);
+  EXPECT_EQ(store_.revision(graph_), 6);
+  // A change that fails changes nothing, its revision included.
+  EXPECT_EQ(code_of([&] { store_.delete_node(graph_, 3); }), DbErrorCode::kUnknownNode);
+  EXPECT_EQ(code_of([&] { insert(1); }), DbErrorCode::kDuplicateNode);
+  EXPECT_EQ(store_.revision(graph_), 6);
+  // Another graph of the site counts its own.
+  store_.register_encoder("other", kDim, "another encoder");
+  const GraphId other = store_.ensure_graph(site_, "other");
+  EXPECT_EQ(store_.revision(other), 0);
+  EXPECT_EQ(store_.graphs_of_site(site_).size(), 2u);
+  GraphStore reopened = GraphStore::open(dir_.file("vlpg.db"), testing::quiet());
+  EXPECT_EQ(reopened.revision(graph_), 6);
+}
+
 TEST_F(GraphStoreTest, MapsRoundTripAndReplace) {
   std::vector<std::int8_t> cells(7 * 5);
   for (std::size_t i = 0; i < cells.size(); ++i) {
