@@ -5,6 +5,13 @@ project(vlpg_nav VERSION 0.1.0 LANGUAGES CXX)
 option(VLPG_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(VLPG_BUILD_BENCH "Build the Google Benchmark suites (needs libfaiss-dev)" ON)
 option(VLPG_WERROR "Treat compiler warnings as errors" ON)
+# The instruction set for every target (Eigen code built for different ones must not be mixed).
+# Empty: the compiler's portable x86-64 baseline (SSE2), what CI and the Docker image build.
+# On the robot, -DVLPG_MARCH=native (or x86-64-v3 / x86-64-v4) makes CLIP 2-3x faster (README).
+set(VLPG_MARCH "" CACHE STRING "-march for all targets; empty: the compiler's default")
+if(VLPG_MARCH)
+  add_compile_options(-march=${VLPG_MARCH})
+endif()
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
