@@ -10,11 +10,13 @@
 #include <boost/beast/http.hpp>
 #include <boost/beast/websocket.hpp>
 #include <chrono>
+#include <cstdint>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <stdexcept>
 #include <string>
+#include <thread>
 
 namespace vlpg::testing {
 
@@ -130,6 +132,20 @@ class ApiClient {
   std::optional<beast::tcp_stream> stream_;
   beast::flat_buffer buffer_;
 };
+
+// Polls GET /api/v1/missions/{id} until its state is 'state' or 'timeout' passes; returns the
+// last JSON seen.
+inline nlohmann::json wait_for_mission(ApiClient& client, std::int64_t id, const std::string& state,
+                                       std::chrono::seconds timeout = std::chrono::seconds(60)) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  nlohmann::json m;
+  while (std::chrono::steady_clock::now() < deadline) {
+    m = client.get("/api/v1/missions/" + std::to_string(id)).json();
+    if (m["state"] == state) return m;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  return m;
+}
 
 // A dashboard stream client on 127.0.0.1:'port' /api/v1/stream.
 class StreamClient {

@@ -21,19 +21,6 @@ class MissionApiTest : public ::testing::Test {
   ServerProcess::Config config(std::vector<std::string> args = {"--sim-rate", "20"}) const {
     return {dir_.path() / "graph.sqlite", {}, std::move(args), {}};
   }
-  // Polls mission 'id' until its state is 'state' or 'timeout' passes; returns the last JSON.
-  static json wait_for(ApiClient& client, int id, const std::string& state,
-                       std::chrono::seconds timeout = std::chrono::seconds(60)) {
-    const auto deadline = std::chrono::steady_clock::now() + timeout;
-    json m;
-    while (std::chrono::steady_clock::now() < deadline) {
-      m = client.get("/api/v1/missions/" + std::to_string(id)).json();
-      if (m["state"] == state) return m;
-      std::this_thread::sleep_for(milliseconds(50));
-    }
-    return m;
-  }
-
   TempDir dir_;
 };
 
@@ -49,7 +36,7 @@ TEST_F(MissionApiTest, ViewTheStoveSucceedsAndIsCentred) {
   EXPECT_EQ(a["state"], "accepted");
   EXPECT_EQ(accepted.headers.at("location"), "/api/v1/missions/" + a["id"].dump());
 
-  const json done = wait_for(client, a["id"].get<int>(), "succeeded");
+  const json done = wait_for_mission(client, a["id"].get<int>(), "succeeded");
   ASSERT_EQ(done["state"], "succeeded") << done.dump(2);
   const json& result = done["result"];
   EXPECT_TRUE(result["in_view"].get<bool>());
@@ -101,7 +88,7 @@ TEST_F(MissionApiTest, CancelIsIdempotentAndQueuedMissionsCancelAtOnce) {
       client.post("/api/v1/missions/" + std::to_string(first) + "/cancel", std::string());
   ASSERT_EQ(c1.status, 200u);
   EXPECT_TRUE(c1.json()["state"] == "canceling" || c1.json()["state"] == "canceled");
-  EXPECT_EQ(wait_for(client, first, "canceled")["state"], "canceled");
+  EXPECT_EQ(wait_for_mission(client, first, "canceled")["state"], "canceled");
   const ApiResponse again =
       client.post("/api/v1/missions/" + std::to_string(first) + "/cancel", std::string());
   EXPECT_EQ(again.status, 200u);
@@ -138,7 +125,7 @@ TEST_F(MissionApiTest, BadInputsGetClearErrorsAndChangeNothing) {
   // An object the graph has never seen: accepted, then aborted with the reason.
   const int id =
       client.post("/api/v1/missions", json{{"text", "view the spaceship"}}).json()["id"].get<int>();
-  const json m = wait_for(client, id, "aborted");
+  const json m = wait_for_mission(client, id, "aborted");
   EXPECT_EQ(m["state"], "aborted");
   EXPECT_NE(m["reason"].get<std::string>().find("spaceship"), std::string::npos);
 }
@@ -151,7 +138,7 @@ TEST_F(MissionApiTest, HistorySurvivesARestartAndShutdownAbortsMissionsInFlight)
     id = client.post("/api/v1/missions", json{{"text", "go look at the dishwasher"}})
              .json()["id"]
              .get<int>();
-    wait_for(client, id, "executing", std::chrono::seconds(10));
+    wait_for_mission(client, id, "executing", std::chrono::seconds(10));
     EXPECT_EQ(server.terminate(), 0);
   }
   ServerProcess server(config());

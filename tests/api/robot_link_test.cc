@@ -69,18 +69,6 @@ class RobotLinkTest : public ::testing::Test {
   static bool ready(const json& s) {
     return s["connected"].get<bool>() && !s["odometry_age_s"].is_null();
   }
-  static json wait_mission(ApiClient& client, int id, const std::string& state,
-                           seconds timeout = seconds(90)) {
-    const auto deadline = std::chrono::steady_clock::now() + timeout;
-    json m;
-    while (std::chrono::steady_clock::now() < deadline) {
-      m = client.get("/api/v1/missions/" + std::to_string(id)).json();
-      if (m["state"] == state) return m;
-      std::this_thread::sleep_for(milliseconds(50));
-    }
-    return m;
-  }
-
   TempDir dir_;
 };
 
@@ -113,7 +101,8 @@ TEST_F(RobotLinkTest, ViewTheStoveOverTheLinkSucceeds) {
 
   const ApiResponse accepted = client.post("/api/v1/missions", json{{"text", "view the stove"}});
   ASSERT_EQ(accepted.status, 202u) << accepted.body;
-  const json done = wait_mission(client, accepted.json()["id"].get<int>(), "succeeded");
+  const json done =
+      wait_for_mission(client, accepted.json()["id"].get<int>(), "succeeded", seconds(90));
   ASSERT_EQ(done["state"], "succeeded") << done.dump(2) << server.log_text();
   // The simulated robot reports its true pose, so the service scores the end pose as in the
   // in-process simulation.
@@ -136,11 +125,11 @@ TEST_F(RobotLinkTest, ADisconnectAbortsTheMissionAndAReconnectResumesService) {
   const ApiResponse accepted = client.post("/api/v1/missions", json{{"text", "view the stove"}});
   ASSERT_EQ(accepted.status, 202u) << accepted.body;
   const int id = accepted.json()["id"].get<int>();
-  ASSERT_EQ(wait_mission(client, id, "executing", seconds(10))["state"], "executing");
+  ASSERT_EQ(wait_for_mission(client, id, "executing", seconds(10))["state"], "executing");
   std::this_thread::sleep_for(milliseconds(500));
   robot->stop(SIGKILL);  // The robot vanishes: no close handshake, the TCP connection drops.
 
-  const json aborted = wait_mission(client, id, "aborted", seconds(15));
+  const json aborted = wait_for_mission(client, id, "aborted", seconds(15));
   ASSERT_EQ(aborted["state"], "aborted") << aborted.dump(2);
   EXPECT_NE(aborted["reason"].get<std::string>().find("robot link lost"), std::string::npos)
       << aborted["reason"];
@@ -154,11 +143,11 @@ TEST_F(RobotLinkTest, ADisconnectAbortsTheMissionAndAReconnectResumesService) {
   const ApiResponse next = client.post("/api/v1/missions", json{{"text", "view the tv"}});
   ASSERT_EQ(next.status, 202u) << next.body;
   const int next_id = next.json()["id"].get<int>();
-  ASSERT_EQ(wait_mission(client, next_id, "executing", seconds(10))["state"], "executing");
+  ASSERT_EQ(wait_for_mission(client, next_id, "executing", seconds(10))["state"], "executing");
   ASSERT_EQ(
       client.post("/api/v1/missions/" + std::to_string(next_id) + "/cancel", std::string()).status,
       200u);
-  EXPECT_EQ(wait_mission(client, next_id, "canceled", seconds(10))["state"], "canceled");
+  EXPECT_EQ(wait_for_mission(client, next_id, "canceled", seconds(10))["state"], "canceled");
 }
 
 TEST_F(RobotLinkTest, ASecondRobotIsRefusedAndBadMessagesGetErrors) {
