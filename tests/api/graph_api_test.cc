@@ -47,7 +47,7 @@ TEST_F(GraphApiTest, SummaryNamesTheEncoderAndSite) {
   EXPECT_EQ(g["dim"], 512);
   EXPECT_EQ(g["encoder_id"].get<std::string>().rfind("sim-concept-", 0), 0u);
   EXPECT_GT(g["nodes"].get<int>(), 500);
-  EXPECT_EQ(g["revision"], 0);
+  EXPECT_GT(g["revision"].get<int>(), 0);  // The survey's inserts, persisted with the graph.
 }
 
 TEST_F(GraphApiTest, ViewpointsForStoveAreRankedClustersInTheKitchen) {
@@ -150,6 +150,7 @@ TEST_F(GraphApiTest, InsertedNodeIsPersistedListedAndPublishedThroughTheNoveltyR
 }
 
 TEST_F(GraphApiTest, BadNodeInsertsAreRefusedAndChangeNothing) {
+  const json revision = client().get("/api/v1/graph").json()["revision"];
   const std::vector<float> good = random_embedding(dim_, 2);
   json wrong_dim = node_body(1, 1, 0, random_embedding(dim_ - 1, 3));
   json overflow = node_body(1, 1, 0, good);
@@ -200,7 +201,7 @@ TEST_F(GraphApiTest, BadNodeInsertsAreRefusedAndChangeNothing) {
   EXPECT_EQ(huge.status, 413u);
   EXPECT_EQ(huge.error_code(), "body_too_large");
   EXPECT_EQ(node_count(), nodes_);
-  EXPECT_EQ(client().get("/api/v1/graph").json()["revision"], 0);
+  EXPECT_EQ(client().get("/api/v1/graph").json()["revision"], revision);
 }
 
 TEST_F(GraphApiTest, PoseUpdatesAreAllOrNothing) {

@@ -39,14 +39,16 @@ TEST_F(StreamTest, SubscriberReceivesGraphChangesInSeqOrder) {
   EXPECT_EQ(ack, (json{{"type", "subscribed"}, {"topics", {"graph"}}}));
   EXPECT_EQ(metric(client.get("/metrics").body, "vlpg_ws_clients"), 1.0);
 
-  const int dim = client.get("/api/v1/graph").json()["dim"].get<int>();
+  const json graph = client.get("/api/v1/graph").json();
+  const int dim = graph["dim"].get<int>();
+  const int revision = graph["revision"].get<int>();
   const ApiResponse inserted =
       client.post("/api/v1/graph/nodes", node_body(3.0, 4.0, 1.0, random_embedding(dim, 7)));
   ASSERT_EQ(inserted.status, 201u);
   const int id = inserted.json()["id"].get<int>();
   const auto insert_event = stream.read_topic("graph", milliseconds(5000));
   ASSERT_TRUE(insert_event);
-  EXPECT_EQ((*insert_event)["seq"], 1);
+  EXPECT_EQ((*insert_event)["seq"], revision + 1);
   EXPECT_EQ((*insert_event)["data"]["op"], "insert");
   EXPECT_EQ((*insert_event)["data"]["id"], id);
   EXPECT_DOUBLE_EQ((*insert_event)["data"]["pose"]["x"].get<double>(), 3.0);
@@ -54,9 +56,13 @@ TEST_F(StreamTest, SubscriberReceivesGraphChangesInSeqOrder) {
   ASSERT_EQ(client.del("/api/v1/graph/nodes/" + std::to_string(id)).status, 200u);
   const auto delete_event = stream.read_topic("graph", milliseconds(5000));
   ASSERT_TRUE(delete_event);
-  EXPECT_EQ((*delete_event)["seq"], 2);
+  EXPECT_EQ((*delete_event)["seq"], revision + 2);
   EXPECT_EQ((*delete_event)["data"], (json{{"op", "delete"}, {"id", id}}));
-  EXPECT_EQ(client.get("/api/v1/graph").json()["revision"], 2);  // Resync point for REST.
+  EXPECT_EQ(client.get("/api/v1/graph").json()["revision"], revision + 2);  // Resync point.
+  // The revision is stored with the graph: after a restart the seq goes on, never back.
+  ASSERT_EQ(server.terminate(), 0);
+  ServerProcess restarted(config());
+  EXPECT_EQ(ApiClient(restarted.port()).get("/api/v1/graph").json()["revision"], revision + 2);
 }
 
 TEST_F(StreamTest, OnlySubscribedTopicsArriveAndBadSubscriptionsGetErrors) {
