@@ -27,6 +27,11 @@ target_compile_options(vlpg_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow
                        -Wnon-virtual-dtor -Wconversion -Wno-sign-conversion)
 if(VLPG_WERROR)
   target_compile_options(vlpg_warnings INTERFACE -Werror)
+  if(VLPG_MARCH)
+    # GCC 12 flags its own AVX-512 intrinsics header (`__m512 __Y = __Y;`) as maybe-uninitialized
+    # once Eigen's vectorized code is inlined: a known false positive, kept as a warning.
+    target_compile_options(vlpg_warnings INTERFACE -Wno-error=maybe-uninitialized)
+  endif()
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
