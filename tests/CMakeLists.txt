@@ -63,16 +63,24 @@ set_tests_properties(dockerfile_uses_install_deps PROPERTIES LABELS lint
 find_program(VLPG_NODE node)
 find_program(VLPG_NPM npm)
 find_program(VLPG_CHROMIUM NAMES chromium chromium-browser)
+
+# A test fixture '<name>_npm_ci' (FIXTURES_SETUP <name>_deps) that installs the npm packages of
+# tests/<folder> from its lockfile into build/tests/<folder> (--ignore-scripts: nothing runs).
+function(vlpg_npm_fixture name folder)
+  set(dir ${CMAKE_CURRENT_BINARY_DIR}/${folder})
+  configure_file(${folder}/package.json ${dir}/package.json COPYONLY)
+  configure_file(${folder}/package-lock.json ${dir}/package-lock.json COPYONLY)
+  add_test(NAME ${name}_npm_ci
+           COMMAND ${VLPG_NPM} ci --no-audit --no-fund --ignore-scripts
+           WORKING_DIRECTORY ${dir})
+  set_tests_properties(${name}_npm_ci PROPERTIES LABELS e2e TIMEOUT 300
+                       FIXTURES_SETUP ${name}_deps
+                       ENVIRONMENT "PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1")
+endfunction()
+
 if(VLPG_NODE AND VLPG_NPM AND VLPG_CHROMIUM)
   set(VLPG_E2E_DIR ${CMAKE_CURRENT_BINARY_DIR}/e2e)
-  configure_file(e2e/package.json ${VLPG_E2E_DIR}/package.json COPYONLY)
-  configure_file(e2e/package-lock.json ${VLPG_E2E_DIR}/package-lock.json COPYONLY)
-  add_test(NAME dashboard_e2e_npm_ci
-           COMMAND ${VLPG_NPM} ci --no-audit --no-fund --ignore-scripts
-           WORKING_DIRECTORY ${VLPG_E2E_DIR})
-  set_tests_properties(dashboard_e2e_npm_ci PROPERTIES LABELS e2e TIMEOUT 300
-                       FIXTURES_SETUP dashboard_e2e_deps
-                       ENVIRONMENT "PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1")
+  vlpg_npm_fixture(dashboard_e2e e2e)
   add_test(NAME dashboard_e2e COMMAND ${VLPG_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/e2e/dashboard_e2e.mjs
                                       $<TARGET_FILE:vlpg-nav>)
   set_tests_properties(dashboard_e2e PROPERTIES LABELS e2e TIMEOUT 600 RUN_SERIAL TRUE
@@ -88,13 +96,7 @@ endif()
 # test (the robot runs in real time). It prints the bytes/s of every channel.
 if(VLPG_NODE AND VLPG_NPM)
   set(VLPG_FOXGLOVE_DIR ${CMAKE_CURRENT_BINARY_DIR}/foxglove)
-  configure_file(foxglove/package.json ${VLPG_FOXGLOVE_DIR}/package.json COPYONLY)
-  configure_file(foxglove/package-lock.json ${VLPG_FOXGLOVE_DIR}/package-lock.json COPYONLY)
-  add_test(NAME foxglove_e2e_npm_ci
-           COMMAND ${VLPG_NPM} ci --no-audit --no-fund --ignore-scripts
-           WORKING_DIRECTORY ${VLPG_FOXGLOVE_DIR})
-  set_tests_properties(foxglove_e2e_npm_ci PROPERTIES LABELS e2e TIMEOUT 300
-                       FIXTURES_SETUP foxglove_e2e_deps)
+  vlpg_npm_fixture(foxglove_e2e foxglove)
   add_test(NAME foxglove_e2e
            COMMAND ${VLPG_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/foxglove/foxglove_test.mjs
                    $<TARGET_FILE:vlpg-nav>)
