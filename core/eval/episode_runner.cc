@@ -12,7 +12,7 @@
 #include "core/graph/viewpoint_query.h"
 #include "core/nav/exploration.h"
 #include "core/nav/mission_controller.h"
-#include "core/planning/bbox_depth.h"
+#include "core/planning/centering/bbox_depth.h"
 #include "core/sim/column_camera.h"
 #include "core/sim/sim_detector.h"
 

@@ -7,8 +7,8 @@
 #include "core/eval/ground_truth.h"
 #include "core/geometry/angle.h"
 #include "core/planning/costmap.h"
-#include "core/planning/planner_error.h"
-#include "core/planning/theta_star.h"
+#include "core/planning/global/planner_error.h"
+#include "core/planning/global/theta_star.h"
 #include "core/sim/world_rasterizer.h"
 
 namespace vlpg {

@@ -6,9 +6,9 @@
 #include "core/geometry/camera_model.h"
 #include "core/nav/frontier_options.h"
 #include "core/planning/costmap.h"
-#include "core/planning/grid_search_options.h"
+#include "core/planning/global/grid_search_options.h"
+#include "core/planning/local/waypoint_follower_options.h"
 #include "core/planning/unicycle_limits.h"
-#include "core/planning/waypoint_follower_options.h"
 #include "core/sim/sim_robot_options.h"
 
 namespace vlpg {

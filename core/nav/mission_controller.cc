@@ -8,10 +8,10 @@
 
 #include "core/geometry/angle.h"
 #include "core/nav/rotation_shim.h"
-#include "core/planning/bbox_depth.h"
-#include "core/planning/planner_error.h"
-#include "core/planning/progress_to_goal.h"
-#include "core/planning/theta_star.h"
+#include "core/planning/centering/bbox_depth.h"
+#include "core/planning/global/planner_error.h"
+#include "core/planning/global/theta_star.h"
+#include "core/planning/local/progress_to_goal.h"
 #include "core/search/probability_map_snapshot.h"
 
 namespace vlpg {

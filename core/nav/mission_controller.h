@@ -15,9 +15,9 @@
 #include "core/nav/mission_types.h"
 #include "core/nav/robot.h"
 #include "core/perception/encoder.h"
+#include "core/planning/centering/object_centering.h"
 #include "core/planning/costmap.h"
-#include "core/planning/object_centering.h"
-#include "core/planning/waypoint_follower.h"
+#include "core/planning/local/waypoint_follower.h"
 #include "core/search/local_search.h"
 
 namespace vlpg {

@@ -4,10 +4,10 @@
 #include "core/geometry/camera_model.h"
 #include "core/graph/viewpoint_query.h"
 #include "core/nav/rotation_shim.h"
+#include "core/planning/centering/object_centering.h"
 #include "core/planning/costmap.h"
-#include "core/planning/grid_search_options.h"
-#include "core/planning/object_centering.h"
-#include "core/planning/waypoint_follower_options.h"
+#include "core/planning/global/grid_search_options.h"
+#include "core/planning/local/waypoint_follower_options.h"
 #include "core/search/local_search.h"
 
 namespace vlpg {

@@ -6,8 +6,8 @@
 #include "server/foxglove/foxglove_bridge.h"
 #include "server/http/http_server.h"
 #include "server/http/json_log.h"
-#include "server/serve_graph_service.h"
-#include "server/serve_options.h"
+#include "server/service/graph_service.h"
+#include "server/service/serve_options.h"
 
 namespace vlpg::server::foxglove {
 

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <vector>
 
-#include "core/planning/bbox_depth.h"
+#include "core/planning/centering/bbox_depth.h"
 #include "server/foxglove/foxglove_messages.h"
 
 namespace vlpg::server::foxglove {

@@ -6,8 +6,8 @@
 #include <utility>
 #include <vector>
 
+#include "server/cli/version.h"
 #include "server/http/stream_hub.h"
-#include "server/version.h"
 
 namespace vlpg::server::foxglove {
 

@@ -5,10 +5,10 @@
 #include <chrono>
 #include <utility>
 
+#include "server/cli/version.h"
 #include "server/http/api_error.h"
 #include "server/http/websocket_session.h"
 #include "server/http/websocket_upgrade.h"
-#include "server/version.h"
 
 namespace vlpg::server::http {
 

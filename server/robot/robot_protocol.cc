@@ -4,11 +4,11 @@
 #include <string>
 #include <utility>
 
+#include "server/api/map_json.h"
+#include "server/api/mission_json.h"
 #include "server/http/api_error.h"
 #include "server/http/base64.h"
 #include "server/http/json_body.h"
-#include "server/map_json.h"
-#include "server/mission_json.h"
 
 namespace vlpg::server::robot {
 namespace {

@@ -3,8 +3,8 @@
 #include <boost/asio/post.hpp>
 #include <utility>
 
+#include "server/cli/version.h"
 #include "server/http/api_error.h"
-#include "server/version.h"
 
 namespace vlpg::server::robot {
 

@@ -5,7 +5,7 @@
 #include <utility>
 #include <vector>
 
-#include "server/version.h"
+#include "server/cli/version.h"
 
 namespace vlpg::server::robot {
 

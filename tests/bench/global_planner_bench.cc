@@ -16,9 +16,9 @@
 
 #include "core/geometry/angle.h"
 #include "core/map/map_io.h"
-#include "core/planning/a_star.h"
-#include "core/planning/planner_error.h"
-#include "core/planning/theta_star.h"
+#include "core/planning/global/a_star.h"
+#include "core/planning/global/planner_error.h"
+#include "core/planning/global/theta_star.h"
 
 #ifndef VLPG_SHARED_DIR
 #define VLPG_SHARED_DIR "../shared"

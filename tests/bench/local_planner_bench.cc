@@ -10,9 +10,9 @@
 
 #include "core/map/distance_field.h"
 #include "core/map/map_io.h"
-#include "core/planning/local_planner.h"
-#include "core/planning/mpepc_objective.h"
-#include "core/planning/progress_to_goal.h"
+#include "core/planning/local/local_planner.h"
+#include "core/planning/local/mpepc_objective.h"
+#include "core/planning/local/progress_to_goal.h"
 #include "core/planning/unicycle.h"
 
 namespace vlpg {

@@ -22,8 +22,8 @@
 #include <vector>
 
 #include "core/search/probability_map_snapshot.h"
+#include "server/api/mission_json.h"
 #include "server/http/http_server.h"
-#include "server/mission_json.h"
 
 namespace vlpg::server {
 namespace {

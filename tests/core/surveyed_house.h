@@ -11,7 +11,7 @@
 #include "core/sim/lattice_survey.h"
 #include "core/sim/sim_encoder.h"
 #include "core/sim/world.h"
-#include "server/world_json.h"
+#include "server/world/world_json.h"
 
 namespace vlpg::testing {
 

@@ -19,11 +19,11 @@
 #include "core/map/map_io.h"
 #include "core/map/occupancy_grid.h"
 #include "core/planning/costmap.h"
+#include "core/planning/global/theta_star.h"
+#include "core/planning/local/waypoint_follower.h"
 #include "core/planning/path.h"
-#include "core/planning/theta_star.h"
 #include "core/planning/unicycle.h"
 #include "core/planning/unicycle_state.h"
-#include "core/planning/waypoint_follower.h"
 
 namespace vlpg {
 namespace {

@@ -9,7 +9,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "server/world_json.h"
+#include "server/world/world_json.h"
 
 namespace vlpg {
 namespace {

@@ -12,7 +12,7 @@
 
 #include "core/sim/category_palette.h"
 #include "core/sim/column_camera.h"
-#include "server/world_json.h"
+#include "server/world/world_json.h"
 
 namespace vlpg {
 namespace {

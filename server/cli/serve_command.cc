@@ -1,0 +1,207 @@
+#include "server/cli/serve_command.h"
+
+#include <algorithm>
+#include <memory>
+
+#include "core/map/map_io.h"
+#include "core/perception/clip/clip_encoder.h"
+#include "db/database.h"
+#include "server/api/mission_routes.h"
+#include "server/api/robot_routes.h"
+#include "server/api/serve_context.h"
+#include "server/cli/explore_command.h"
+#include "server/cli/version.h"
+#include "server/foxglove/foxglove_endpoint.h"
+#include "server/http/http_server.h"
+#include "server/http/static_files.h"
+#include "server/world/world_json.h"
+
+namespace vlpg::server {
+namespace {
+
+http::HttpServerOptions server_options(const ServeOptions& o) {
+  http::HttpServerOptions s;
+  s.bind = o.bind;
+  s.port = static_cast<unsigned short>(o.port);
+  s.io_threads = o.io_threads;
+  s.body_limit_bytes = o.body_limit_bytes;
+  s.read_timeout = std::chrono::milliseconds(static_cast<long>(o.read_timeout_s * 1000.0));
+  s.ws_read_message_max_bytes = o.ws_message_max_bytes;
+  s.ws_idle_timeout = std::chrono::seconds(static_cast<long>(std::max(1.0, o.ws_idle_timeout_s)));
+  return s;
+}
+
+void register_routes(http::Router& router, ServeContext& context,
+                     const http::StaticFiles& static_files) {
+  register_system_routes(router, context);
+  register_graph_routes(router, context);
+  register_viewpoint_routes(router, context);
+  register_map_routes(router, context);
+  router.set_fallback(
+      [&static_files](const http::RouteRequest& r) { return static_files.serve(r.http.path); });
+  router.set_internal_error_sink([&log = context.log](std::string_view what) {
+    log.error("handler threw", {{"error", what}});
+  });
+}
+
+// Clusters whose best member scores below this are no candidate (as POST /api/v1/viewpoints):
+// with an unknown word every node's p(object) is near 0 and the top k are the least bad matches.
+constexpr double kMissionMinProbability = 0.5;
+
+MissionService::Hooks mission_hooks(const ServeOptions& options, GraphService& graph,
+                                    http::JsonLog& log) {
+  MissionService::Hooks hooks;
+  hooks.query = [&graph, k = options.top_k](const std::string& object) {
+    ViewpointQueryResult r = graph.query(object, k);
+    std::erase_if(r.clusters, [](const ViewpointCluster& c) {
+      double best = 0.0;
+      for (const ScoredNode& m : c.members) best = std::max(best, m.probability);
+      return best < kMissionMinProbability;
+    });
+    return r;
+  };
+  // The simulator's views embed in the simulated encoder's space only; with CLIP the graph
+  // grows from the nodes robots POST.
+  if (!graph.embeds_images()) {
+    hooks.offer_node = [&graph, &log](const NodeInput& input) {
+      try {
+        graph.insert_node(input);
+      } catch (const std::exception& e) {  // A view is not worth a mission; log and go on.
+        log.warn("a mission view was not added to the graph", {{"error", e.what()}});
+      }
+    };
+  }
+  hooks.with_store = [&graph](const std::function<void(MissionStore&)>& work) {
+    graph.with_mission_store(work);
+  };
+  hooks.site = graph.site();
+  return hooks;
+}
+
+MissionServiceOptions mission_options(const ServeOptions& options, const World& world) {
+  MissionServiceOptions m;
+  m.sim_rate = options.sim_rate;
+  m.queue_limit = static_cast<std::size_t>(options.mission_queue_limit);
+  m.mission.next_cluster_fallback = options.next_cluster_fallback;
+  m.mission.query.fov.max_range_m = options.fov_range_m;
+  m.mission.query.dbscan = {options.cluster_eps, options.min_samples};
+  m.mission.query.top_k = options.top_k;
+  m.start = resolve_start(world.map, std::nullopt, m.robot.limits.radius_m);
+  return m;
+}
+
+void register_mission_metrics(http::MetricsRegistry& metrics, MissionService& missions) {
+  for (const char* state :
+       {"accepted", "executing", "canceling", "succeeded", "canceled", "aborted"}) {
+    metrics.gauge_callback("vlpg_missions", "missions by state (stored)",
+                           [&missions, s = std::string(state)] {
+                             return static_cast<double>(missions.state_counts()[s]);
+                           },
+                           {{"state", state}});
+  }
+  metrics.gauge_callback("vlpg_missions_queued", "missions waiting behind the running one",
+                         [&missions] { return static_cast<double>(missions.queued()); });
+}
+
+int serve(const ServeOptions& options, http::JsonLog& log) {
+  log.info("starting", {{"version", version()},
+                        {"sqlite", Database::sqlite_version()},
+                        {"db", options.db.string()},
+                        {"world", options.world.string()},
+                        {"web_root", options.web_root.string()},
+                        {"auth", options.token.empty() ? "none" : "bearer"},
+                        {"robot", options.robot},
+                        {"encoder", options.encoder}});
+  auto hub =
+      std::make_shared<http::StreamHub>(http::StreamHubOptions{options.ws_event_queue_limit});
+  std::unique_ptr<GraphService> graph;
+  try {
+    graph = GraphService::open(options, hub, log);
+  } catch (const WorldFileError& e) {
+    log.error("cannot load the world", {{"error", e.what()}});
+    return 2;
+  } catch (const MapIoError& e) {
+    log.error("cannot load the world's map", {{"error", e.what()}});
+    return 2;
+  } catch (const EncoderMismatch& e) {
+    log.error("the graph was built with another encoder", {{"error", e.what()}});
+    return 2;
+  } catch (const SafetensorsError& e) {
+    log.error("cannot load the CLIP weights", {{"error", e.what()}});
+    return 2;
+  } catch (const ClipConfigError& e) {
+    log.error("the CLIP weights do not make a CLIP model", {{"error", e.what()}});
+    return 2;
+  } catch (const ClipTokenizerError& e) {
+    log.error("cannot load the CLIP vocabulary", {{"error", e.what()}});
+    return 2;
+  }
+  const GraphSummary summary = graph->summary();
+  log.info("graph loaded", {{"site", summary.site},
+                            {"encoder", summary.encoder_id},
+                            {"nodes", summary.nodes},
+                            {"edges", summary.edges}});
+  // Before the missions and the server, so it outlives their publishes and sessions.
+  const auto foxglove = foxglove::make_foxglove_bridge(options, *graph, log);
+  hub->add_observer(foxglove);
+  http::MetricsRegistry metrics;
+  ServeContext context{options, log, metrics, hub, *graph, {}};
+  http::Router router(options.token);
+  const http::StaticFiles static_files(options.web_root);
+  register_routes(router, context, static_files);
+  // "remote": missions drive whichever robot connects at /api/v1/robot (README "Robot link").
+  std::unique_ptr<robot::RobotLink> link;
+  if (options.robot == "remote") link = std::make_unique<robot::RobotLink>();
+  MissionService missions(graph->world(), mission_hooks(options, *graph, log), hub, log,
+                          mission_options(options, graph->world()), link.get());
+  register_mission_routes(router, missions);
+  register_robot_routes(router, missions, link.get());
+  register_mission_metrics(metrics, missions);
+  context.shutdown_hooks.push_back([&missions](std::string_view reason) {
+    missions.shutdown("service shutting down (" + std::string(reason) + ")");
+  });
+
+  http::HttpServer server(server_options(options), router, metrics, hub, log);
+  foxglove::add_foxglove_endpoint(server, foxglove, options);
+  if (link) {
+    robot::RobotSessionOptions robot_options;
+    robot_options.read_message_max_bytes = options.robot_message_max_bytes;
+    robot_options.idle_timeout =
+        std::chrono::seconds(static_cast<long>(std::max(1.0, options.robot_timeout_s)));
+    register_robot_link(server, metrics, *link, log, robot_options);
+  }
+  const unsigned short port = server.listen();
+  log.info("listening",
+           {{"bind", options.bind}, {"port", port}, {"io_threads", options.io_threads}});
+  server.run([&context](std::string_view reason) {
+    for (const auto& hook : context.shutdown_hooks) hook(reason);
+  });
+  const bool checkpointed = graph->checkpoint();
+  log.info("stopped", {{"checkpointed", checkpointed}, {"nodes", graph->size()}});
+  return 0;
+}
+
+}  // namespace
+
+int run_serve(std::span<const std::string> args, std::ostream& out, std::ostream& err) {
+  if (std::find(args.begin(), args.end(), "--help") != args.end()) {
+    out << serve_usage();
+    return 0;
+  }
+  ServeOptions options;
+  try {
+    options = resolve_serve_options(args, vlpg_environment());
+  } catch (const ServeConfigError& e) {
+    err << "vlpg-nav serve: " << e.what() << "\n";
+    return 2;
+  }
+  http::JsonLog log(err);
+  try {
+    return serve(options, log);
+  } catch (const std::exception& e) {  // Store or port unusable: typed errors name the values.
+    log.error("cannot serve", {{"error", e.what()}});
+    return 1;
+  }
+}
+
+}  // namespace vlpg::server

@@ -1,0 +1,300 @@
+#include "server/service/graph_service.h"
+
+#include <algorithm>
+#include <nlohmann/json.hpp>
+#include <unordered_set>
+
+#include "core/graph/graph_error.h"
+#include "core/perception/clip/clip_encoder.h"
+#include "server/cli/explore_command.h"
+#include "server/world/world_json.h"
+
+namespace vlpg::server {
+namespace {
+
+constexpr char kSimEncoderDescription[] =
+    "simulated concept encoder (stand-in for CLIP, DESIGN.md)";
+constexpr char kClipEncoderDescription[] = "CLIP (openai/CLIP weights, C++ forward pass on Eigen)";
+constexpr char kMapName[] = "map";
+
+// The site of a world folder: its name, as `vlpg-nav explore` names it.
+std::string site_name(const std::filesystem::path& world_dir) {
+  std::filesystem::path p = std::filesystem::absolute(world_dir).lexically_normal();
+  if (p.filename().empty()) p = p.parent_path();
+  return p.filename().string();
+}
+
+nlohmann::json pose_json(const Pose2& p) { return {{"x", p.x}, {"y", p.y}, {"theta", p.theta}}; }
+
+std::shared_ptr<const Encoder> make_encoder(const ServeOptions& options, const World& world) {
+  if (options.encoder == "clip") {
+    ClipEncoderOptions clip;
+    clip.weights = options.clip_weights;
+    clip.vocab = options.clip_vocab;
+    clip.model.num_threads = options.clip_threads;
+    clip.model.text_heads = options.clip_text_heads;
+    return std::make_shared<const ClipEncoder>(clip);
+  }
+  return std::make_shared<const SimEncoder>(world.objects, SimEncoderOptions{});
+}
+
+}  // namespace
+
+GraphService::GraphService(const ServeOptions& options, std::shared_ptr<http::StreamHub> hub)
+    : hub_(std::move(hub)),
+      world_(load_world(options.world)),
+      encoder_(make_encoder(options, world_)),
+      embeds_images_(options.encoder == "clip"),
+      encoder_id_(encoder_->id()),
+      other_prompt_(encoder_->encode_text("A photo of something else")),
+      site_name_(site_name(options.world)) {
+  query_options_.top_k = options.top_k;
+  query_options_.fov.max_range_m = options.fov_range_m;
+  query_options_.dbscan = {options.cluster_eps, options.min_samples};
+  query_options_.validate();
+}
+
+std::unique_ptr<GraphService> GraphService::open(const ServeOptions& options,
+                                                 std::shared_ptr<http::StreamHub> hub,
+                                                 http::JsonLog& log) {
+  std::unique_ptr<GraphService> s(new GraphService(options, std::move(hub)));
+  const auto open_store = [&] {
+    GraphStoreOptions store_options;
+    store_options.log_open = false;  // The "starting" log line names the SQLite version.
+    s->store_.emplace(GraphStore::open(options.db, store_options));
+    s->store_->register_encoder(
+        s->encoder_id_, s->encoder_->dim(),
+        s->embeds_images_ ? kClipEncoderDescription : kSimEncoderDescription);
+    s->site_ = s->store_->ensure_site(s->site_name_);
+    s->graph_id_ = s->store_->ensure_graph(s->site_, s->encoder_id_);
+  };
+  open_store();
+  s->refuse_other_encoders_graph();
+  // Exploring the simulated world gives the simulated encoder's embeddings only.
+  if (s->store_->node_count(s->graph_id_) == 0 && options.explore_on_empty && !s->embeds_images_) {
+    log.info("graph is empty; exploring the world to build it",
+             {{"world", options.world.string()}, {"db", options.db.string()}});
+    s->store_.reset();  // The explorer opens the file's single writer itself.
+    ExploreCommandOptions explore;
+    explore.novelty_eps = options.novelty_eps;
+    explore.exploration.max_sim_time_s = options.explore_max_sim_time_s;
+    const ExploreReport report = explore_into_store(options.world, options.db, explore, log.raw());
+    log.info("exploration done", {{"nodes", report.graph_nodes},
+                                  {"explored_m2", report.exploration.explored_m2},
+                                  {"wall_s", report.exploration.wall_s}});
+    open_store();
+  }
+  std::optional<OccupancyGrid> stored_map = s->store_->load_map(s->site_, kMapName);
+  if (!stored_map) {
+    s->store_->save_map(s->site_, kMapName, s->world_.map);
+    stored_map = s->world_.map;
+  }
+  s->map_ = std::make_shared<const OccupancyGrid>(std::move(*stored_map));
+  PoseGraphOptions graph_options;
+  graph_options.encoder_id = s->encoder_id_;
+  graph_options.dim = s->encoder_->dim();
+  graph_options.novelty_eps = options.novelty_eps;
+  s->graph_.emplace(s->store_->load_graph(s->graph_id_, graph_options));
+  for (const Node& n : s->graph_->nodes()) s->next_id_ = std::max(s->next_id_, n.id + 1);
+  s->revision_ = static_cast<std::uint64_t>(s->store_->revision(s->graph_id_));
+  s->size_ = s->graph_->size();
+  return s;
+}
+
+void GraphService::refuse_other_encoders_graph() {
+  if (store_->node_count(graph_id_) > 0) return;
+  for (const GraphInfo& other : store_->graphs_of_site(site_)) {
+    if (other.encoder_id == encoder_id_) continue;
+    const std::int64_t nodes = store_->node_count(other.id);
+    if (nodes == 0) continue;
+    throw EncoderMismatch(store_->path().string() + " holds the graph of site '" + site_name_ +
+                          "' built with encoder '" + other.encoder_id + "' (" +
+                          std::to_string(nodes) + " nodes); this service embeds with '" +
+                          encoder_id_ +
+                          "', which cannot query it. Run with that encoder, or use another --db");
+  }
+}
+
+std::vector<float> GraphService::embed_image(const cv::Mat& image) const {
+  if (!embeds_images_) {
+    throw std::logic_error("the simulated encoder cannot embed camera frames (use --encoder clip)");
+  }
+  return encoder_->encode_image(image);
+}
+
+GraphSummary GraphService::summary() const {
+  const std::shared_lock lock(graph_mutex_);
+  return {site_name_,
+          encoder_id_,
+          encoder_->dim(),
+          graph_->size(),
+          graph_->edges().size(),
+          revision_,
+          graph_->options().novelty_eps};
+}
+
+std::pair<std::vector<Node>, std::size_t> GraphService::nodes(std::size_t offset,
+                                                              std::size_t limit) const {
+  std::vector<Node> all;
+  {
+    const std::shared_lock lock(graph_mutex_);
+    all = graph_->nodes();
+  }
+  std::sort(all.begin(), all.end(), [](const Node& a, const Node& b) { return a.id < b.id; });
+  const std::size_t total = all.size();
+  const std::size_t begin = std::min(offset, total);
+  const std::size_t end = begin + std::min(limit, total - begin);
+  return {std::vector<Node>(all.begin() + static_cast<std::ptrdiff_t>(begin),
+                            all.begin() + static_cast<std::ptrdiff_t>(end)),
+          total};
+}
+
+std::optional<std::pair<Node, std::vector<float>>> GraphService::node(NodeId id) const {
+  const std::shared_lock lock(graph_mutex_);
+  const std::optional<std::size_t> row = graph_->row_of(id);
+  if (!row) return std::nullopt;
+  std::vector<float> embedding(static_cast<std::size_t>(encoder_->dim()));
+  graph_->embeddings().decode_row(*row, embedding);
+  return std::make_pair(graph_->nodes()[*row], std::move(embedding));
+}
+
+std::optional<Node> GraphService::live_node(NodeId id) const {
+  const std::shared_lock lock(graph_mutex_);
+  const std::optional<std::size_t> row = graph_->row_of(id);
+  if (!row) return std::nullopt;
+  return graph_->nodes()[*row];
+}
+
+NodeId GraphService::allocate_node_id() {
+  NodeId id = next_id_;
+  // Retired rows stay in SQLite with their ids; never reuse one.
+  while (store_->load_node(graph_id_, id)) ++id;
+  return id;
+}
+
+void GraphService::publish(const nlohmann::json& change) {
+  std::uint64_t revision = 0;
+  {
+    const std::shared_lock lock(graph_mutex_);
+    revision = revision_;
+  }
+  hub_->publish(http::StreamTopic::kGraph, revision, change);
+}
+
+InsertResult GraphService::insert_node(const NodeInput& input) {
+  const std::lock_guard write(store_mutex_);
+  InsertResult result;
+  {
+    const std::shared_lock lock(graph_mutex_);
+    result = graph_->test_novelty(input);  // Validates; throws GraphError.
+  }
+  if (!result.inserted()) return result;
+  const NodeId id = allocate_node_id();
+  const Node node{id, input.stamp_s, input.pose};
+  store_->insert_node(graph_id_, node, input.embedding);  // Committed before memory changes.
+  {
+    const std::unique_lock lock(graph_mutex_);
+    graph_->add_node(input, id);
+    ++revision_;
+    size_ = graph_->size();
+  }
+  next_id_ = id + 1;
+  result.id = id;
+  publish(
+      {{"op", "insert"}, {"id", id}, {"pose", pose_json(input.pose)}, {"stamp", input.stamp_s}});
+  return result;
+}
+
+void GraphService::update_poses(std::span<const std::pair<NodeId, Pose2>> poses) {
+  const std::lock_guard write(store_mutex_);
+  {
+    const std::shared_lock lock(graph_mutex_);
+    std::unordered_set<NodeId> seen;
+    for (const auto& [id, pose] : poses) {
+      if (!graph_->row_of(id)) {
+        throw GraphError(GraphErrorCode::kUnknownNode, "no live node " + std::to_string(id));
+      }
+      if (!pose.is_finite()) {
+        throw GraphError(GraphErrorCode::kNonFinitePose,
+                         "pose of node " + std::to_string(id) + " is not finite");
+      }
+      if (!seen.insert(id).second) {
+        throw GraphError(GraphErrorCode::kDuplicateNode,
+                         "node " + std::to_string(id) + " is listed twice");
+      }
+    }
+  }
+  store_->update_poses(graph_id_, poses);
+  {
+    const std::unique_lock lock(graph_mutex_);
+    graph_->update_poses(poses);
+    ++revision_;
+  }
+  nlohmann::json ids = nlohmann::json::array();
+  for (const auto& [id, pose] : poses) ids.push_back(id);
+  publish({{"op", "poses"}, {"ids", ids}});
+}
+
+bool GraphService::delete_node(NodeId id) {
+  const std::lock_guard write(store_mutex_);
+  if (!live_node(id)) return false;
+  store_->delete_node(graph_id_, id);
+  {
+    const std::unique_lock lock(graph_mutex_);
+    graph_->remove_node(id);
+    ++revision_;
+    size_ = graph_->size();
+  }
+  publish({{"op", "delete"}, {"id", id}});
+  return true;
+}
+
+bool GraphService::retire_node(NodeId id) {
+  const std::lock_guard write(store_mutex_);
+  if (!live_node(id)) return false;
+  store_->retire_node(graph_id_, id);
+  {
+    const std::unique_lock lock(graph_mutex_);
+    graph_->remove_node(id);
+    ++revision_;
+    size_ = graph_->size();
+  }
+  publish({{"op", "retire"}, {"id", id}});
+  return true;
+}
+
+ViewpointQueryResult GraphService::query(const std::string& object, int k) const {
+  const std::vector<float> prompt = encoder_->encode_text("A photo of " + object);
+  ViewpointQueryOptions options = query_options_;
+  options.top_k = k;
+  const std::shared_lock lock(graph_mutex_);
+  // Cheap to build (scratch sized to the map); one per request keeps queries concurrent.
+  ViewpointQuery query(*map_, options);
+  return query.run(*graph_, {encoder_id_, prompt, other_prompt_});
+}
+
+std::shared_ptr<const OccupancyGrid> GraphService::map() const {
+  const std::shared_lock lock(graph_mutex_);
+  return map_;
+}
+
+void GraphService::replace_map(OccupancyGrid grid) {
+  const std::lock_guard write(store_mutex_);
+  store_->save_map(site_, kMapName, grid);
+  auto next = std::make_shared<const OccupancyGrid>(std::move(grid));
+  const std::unique_lock lock(graph_mutex_);
+  map_ = std::move(next);
+}
+
+bool GraphService::checkpoint() {
+  const std::lock_guard write(store_mutex_);
+  return store_->checkpoint();
+}
+
+void GraphService::with_mission_store(const std::function<void(MissionStore&)>& work) {
+  const std::lock_guard write(store_mutex_);
+  MissionStore missions(*store_);
+  work(missions);
+}
+
+}  // namespace vlpg::server

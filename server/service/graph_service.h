@@ -1,0 +1,137 @@
+#ifndef VLPG_SERVER_SERVICE_GRAPH_SERVICE_H_
+#define VLPG_SERVER_SERVICE_GRAPH_SERVICE_H_
+
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <shared_mutex>
+#include <span>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/graph/pose_graph.h"
+#include "core/graph/viewpoint_query.h"
+#include "core/map/occupancy_grid.h"
+#include "core/perception/encoder.h"
+#include "core/sim/sim_encoder.h"
+#include "core/sim/world.h"
+#include "db/graph_store.h"
+#include "db/mission_store.h"
+#include "server/http/json_log.h"
+#include "server/http/stream_hub.h"
+#include "server/service/serve_options.h"
+
+namespace vlpg::server {
+
+struct GraphSummary {
+  std::string site;
+  std::string encoder_id;
+  int dim = 0;
+  std::size_t nodes = 0;
+  std::size_t edges = 0;
+  std::uint64_t revision = 0;  // Graph changes since start (the seq of the "graph" topic).
+  double novelty_eps = 0.0;
+};
+
+// The service's graph and map: the VLPG in memory (embedding matrix contiguous, queried
+// without touching SQLite) and in the GraphStore. Every change is validated, written to SQLite
+// (COMMIT) and only then applied in memory, so a failed write leaves both unchanged; writers
+// are serialized, readers share a lock and never wait for a write's fsync. Each change is
+// published on the stream's "graph" topic (seq = revision). Thread-safe.
+// The store holds the site's graph under another encoder than the service's (exit code 2).
+class EncoderMismatch : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+class GraphService {
+ public:
+  // Opens the world, the encoder and the store of 'options'; explores the world into the
+  // store first when its graph is empty and options.explore_on_empty (progress to 'log').
+  // Throws on an unusable world or store.
+  static std::unique_ptr<GraphService> open(const ServeOptions& options,
+                                            std::shared_ptr<http::StreamHub> hub,
+                                            http::JsonLog& log);
+
+  GraphSummary summary() const;
+  std::size_t size() const { return size_.load(std::memory_order_relaxed); }
+  const std::string& encoder_id() const { return encoder_id_; }
+  int dim() const { return encoder_->dim(); }
+  // Whether embed_image() works: with CLIP, not with the simulated encoder (it embeds what the
+  // simulator knows a view holds, not pixels).
+  bool embeds_images() const { return embeds_images_; }
+  // 'image' (8-bit BGR) embedded by the graph's encoder. Throws std::logic_error when
+  // !embeds_images().
+  std::vector<float> embed_image(const cv::Mat& image) const;
+
+  // Live nodes by ascending id: 'limit' of them from 'offset', and how many there are.
+  std::pair<std::vector<Node>, std::size_t> nodes(std::size_t offset, std::size_t limit) const;
+  // A live node and its unit-norm embedding as held in memory; nullopt when unknown.
+  std::optional<std::pair<Node, std::vector<float>>> node(NodeId id) const;
+
+  // Inserts 'input' when paper eq. 2 (with the new-place rule) says it is novel. Throws
+  // GraphError for bad input (nothing changes), DbError when the write fails (nothing changes).
+  InsertResult insert_node(const NodeInput& input);
+  // All-or-nothing pose update. Throws GraphError kUnknownNode / kNonFinitePose /
+  // kDuplicateNode (an id listed twice) before writing, DbError when the write fails.
+  void update_poses(std::span<const std::pair<NodeId, Pose2>> poses);
+  // Hard delete / soft retire (the row stays in SQLite, the node leaves the live graph).
+  // False when 'id' is not a live node. DbError when the write fails.
+  bool delete_node(NodeId id);
+  bool retire_node(NodeId id);
+
+  // Paper Sec. III-B for "A photo of {object}" with top 'k'.
+  ViewpointQueryResult query(const std::string& object, int k) const;
+
+  std::shared_ptr<const OccupancyGrid> map() const;
+  // Persists 'grid' as the site's map, then uses it for queries; DbError on failure.
+  void replace_map(OccupancyGrid grid);
+
+  // wal_checkpoint(TRUNCATE); false when a reader kept it from completing.
+  bool checkpoint();
+  // Runs 'work' with the file's mission store, serialized with every graph write (the file
+  // has one write connection, NOTES.md). 'work' must not call back into this object.
+  void with_mission_store(const std::function<void(MissionStore&)>& work);
+  SiteId site() const { return site_; }
+  // The world the graph was built in (the simulated robot's).
+  const World& world() const { return world_; }
+
+ private:
+  GraphService(const ServeOptions& options, std::shared_ptr<http::StreamHub> hub);
+  // Throws EncoderMismatch when this encoder's graph is empty but the site has another
+  // encoder's graph with nodes (a service must not silently start over beside it).
+  void refuse_other_encoders_graph();
+  NodeId allocate_node_id();  // Under store_mutex_: an id neither live nor a retired row.
+  void publish(const nlohmann::json& change);  // Under store_mutex_, after a change.
+  std::optional<Node> live_node(NodeId id) const;
+
+  std::shared_ptr<http::StreamHub> hub_;
+  World world_;
+  std::shared_ptr<const Encoder> encoder_;
+  bool embeds_images_ = false;  // CLIP: camera frames can be embedded; the simulator's: no.
+  std::string encoder_id_;
+  std::vector<float> other_prompt_;  // "A photo of something else".
+  ViewpointQueryOptions query_options_;
+  std::string site_name_;
+  SiteId site_;
+  GraphId graph_id_;
+
+  std::mutex store_mutex_;  // Serializes writers; guards store_ and next_id_.
+  std::optional<GraphStore> store_;
+  NodeId next_id_ = 1;
+
+  mutable std::shared_mutex graph_mutex_;  // Guards graph_, map_ and revision_.
+  std::optional<PoseGraph> graph_;
+  std::shared_ptr<const OccupancyGrid> map_;
+  std::uint64_t revision_ = 0;
+  std::atomic<std::size_t> size_{0};
+};
+
+}  // namespace vlpg::server
+
+#endif  // VLPG_SERVER_SERVICE_GRAPH_SERVICE_H_

@@ -1,7 +1,0 @@
-#include "server/version.h"
-
-namespace vlpg::server {
-
-const char* version() { return "0.1.0"; }
-
-}  // namespace vlpg::server
