@@ -13,8 +13,9 @@ struct sqlite3;
 namespace vlpg {
 
 struct DatabaseOptions {
-  // Open with SQLITE_OPEN_READONLY: no writes, no checkpoints (see NOTES.md: SQLite 3.40.1's
-  // WAL-reset bug means every write and checkpoint must go through the one writer).
+  // Open with SQLITE_OPEN_READONLY: no writes, no checkpoints (SQLite 3.40.1's WAL-reset bug
+  // means every write and checkpoint must go through the one writer; docs/architecture.md,
+  // "Storage").
   bool read_only = false;
   // Writer only: create the file (not its folders) when it does not exist.
   bool create_if_missing = true;

@@ -24,7 +24,8 @@ struct GraphStoreOptions {
   int busy_timeout_ms = 5000;
   // Bytes of the file read through mmap rather than pread (0 = off, >= 0); see DatabaseOptions.
   std::int64_t mmap_size_bytes = 256LL << 20;
-  // Log the path and sqlite3_libversion() to std::clog at open (NOTES.md asks for it).
+  // Log the path and sqlite3_libversion() to std::clog at open (whether the WAL-reset bug of
+  // SQLite < 3.51.3 applies depends on it; docs/architecture.md, "Storage").
   bool log_open = true;
 
   // Throws std::invalid_argument naming the field when a value is out of range.
@@ -33,9 +34,9 @@ struct GraphStoreOptions {
 
 // The visual-language pose graphs and maps of every site, persisted in one SQLite file.
 // Owns the file's only writer connection: every write and checkpoint goes through it (the
-// SQLite 3.40.1 WAL caveat in NOTES.md). Each write method validates before writing,
-// runs in one transaction and returns only after COMMIT, so a returned write survives a
-// kill -9 or power loss, and a throwing one (DbError) changed nothing. Not thread-safe.
+// SQLite 3.40.1 WAL caveat, docs/architecture.md "Storage"). Each write method validates before
+// writing, runs in one transaction and returns only after COMMIT, so a returned write survives
+// a kill -9 or power loss, and a throwing one (DbError) changed nothing. Not thread-safe.
 class GraphStore {
  public:
   // Creates the file and its folders when missing and migrates the schema.
@@ -90,7 +91,8 @@ class GraphStore {
   // wal_checkpoint(TRUNCATE) on the writer; false when a reader kept it from completing.
   bool checkpoint() { return db_.checkpoint(); }
   // The file's single write connection, for the other stores of the file (MissionStore): every
-  // write and checkpoint goes through it (NOTES.md: SQLite 3.40's WAL-reset bug).
+  // write and checkpoint goes through it (SQLite 3.40's WAL-reset bug; docs/architecture.md,
+  // "Storage").
   Database& writer() { return db_; }
 
  private:

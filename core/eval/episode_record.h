@@ -21,9 +21,11 @@ struct EpisodeRecord {
   std::uint64_t seed = 0;  // Seeds everything random in the episode.
 
   // Ground truth at the end pose: an instance of the object is inside the camera FOV, unoccluded
-  // (raycast) and within range (DESIGN.md "Success").
+  // (raycast) and within range (docs/architecture.md, "Choices the paper leaves open").
   bool success = false;
-  // "succeeded", or why not: "not_found", "wrong_object", "unreachable", "timeout", "cancelled".
+  // "succeeded" ('success'), "wrong_object" (the mission claimed success, the truth disagrees),
+  // or the mission's failure: "not_found", "unreachable", "timeout", "canceled", "no_graph",
+  // "interrupted".
   std::string outcome;
   // |bbox centre column - W/2| of the last detection at the end pose, pixels (paper Table I);
   // unset when the detector saw nothing there.

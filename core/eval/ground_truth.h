@@ -24,7 +24,8 @@ struct GroundTruthOptions {
   void validate() const;
 };
 
-// How an end pose scores against the world (DESIGN.md "Success", paper Sec. V-B).
+// How an end pose scores against the world (paper Sec. V-B; docs/architecture.md, "Choices the
+// paper leaves open").
 struct GroundTruthScore {
   // An instance of the object is inside the FOV, unoccluded and within range: it is among the
   // view's objects with at least min_visible_columns columns.

@@ -8,7 +8,7 @@
 namespace vlpg {
 
 struct CameraOptions {
-  double hfov_rad = kPi / 2.0;  // Horizontal field of view, rad, in (0, pi); 90 deg (DESIGN.md).
+  double hfov_rad = kPi / 2.0;  // Horizontal field of view, rad, in (0, pi); 90 deg, as every FOV.
   int image_width = 640;        // Image width, pixels, > 0.
   int image_height = 480;       // Image height, pixels, > 0.
   double max_range_m = 4.0;     // Farthest distance at which things are seen, m, > 0.

@@ -11,7 +11,7 @@
 namespace vlpg {
 
 struct FovOptions {
-  double hfov_rad = kPi / 2.0;  // Horizontal field of view, rad, in (0, pi); 90 deg (DESIGN.md).
+  double hfov_rad = kPi / 2.0;  // Horizontal field of view, rad, in (0, pi); 90 deg, as every FOV.
   double max_range_m = 4.0;     // Cells whose centre is farther are not seen, m, > 0.
   bool unknown_blocks = true;   // Unknown cells stop rays like occupied ones (and are seen).
 

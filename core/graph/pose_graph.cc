@@ -87,7 +87,8 @@ InsertResult PoseGraph::test_novelty(const NodeInput& input) const {
     return result;
   }
   const std::vector<float> query = normalized(input.embedding);
-  // A place never seen from nearby is always new, whatever it looks like (DESIGN.md).
+  // A place never seen from nearby is always new, whatever it looks like: eq. 2 alone would
+  // drop a view of a new room that resembles one already mapped.
   std::vector<std::int64_t> nearby;
   spatial_.query_radius(
       input.pose.translation(), options_.novelty_radius_m,

@@ -22,9 +22,10 @@
 
 namespace vlpg {
 
-// What a mission reads and does not own; all must outlive the controller.
+// What start() reads to query the VLPG itself; start_with_clusters() and start_with_viewpoint()
+// read none of it. Not owned; all must outlive the controller.
 struct MissionContext {
-  const PoseGraph* graph = nullptr;          // The VLPG (unused by start_with_viewpoint()).
+  const PoseGraph* graph = nullptr;          // The VLPG.
   const OccupancyGrid* prior_map = nullptr;  // The map the VLPG's FOVs are clipped by.
   const Encoder* encoder = nullptr;          // The graph's encoder, for the two prompts.
 };

@@ -13,9 +13,9 @@
 
 namespace vlpg {
 
-// What a robot can be asked to do (DESIGN.md, "Interfaces"): 'goal_pose' robots run their own
-// navigation stack (Nav2-style NavigateToPose); 'cmd_vel' robots take velocity commands and the
-// mission controller runs Theta* and the local planner itself.
+// What a robot can be asked to do (docs/architecture.md, "The interfaces"): 'goal_pose' robots
+// run their own navigation stack (Nav2-style NavigateToPose); 'cmd_vel' robots take velocity
+// commands and the mission controller runs Theta* and the local planner itself.
 struct RobotCapabilities {
   bool goal_pose = false;
   bool cmd_vel = true;

@@ -9,7 +9,7 @@
 
 namespace vlpg {
 
-// An open-vocabulary object detector (DESIGN.md, "Interfaces that keep the parts swappable"):
+// An open-vocabulary object detector (docs/architecture.md, "The interfaces"):
 // a frame and an object phrase give the best box for that phrase, or nothing. Implementations are
 // immutable after construction and safe to call concurrently.
 class Detector {

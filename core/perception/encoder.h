@@ -9,8 +9,8 @@
 namespace vlpg {
 
 // A vision-language encoder (CLIP or its simulated stand-in): text and images map into one
-// embedding space, compared by cosine similarity (DESIGN.md, "Interfaces that keep the parts
-// swappable"). Implementations are immutable after construction and safe to call concurrently.
+// embedding space, compared by cosine similarity (docs/architecture.md, "The interfaces").
+// Implementations are immutable after construction and safe to call concurrently.
 class Encoder {
  public:
   Encoder() = default;

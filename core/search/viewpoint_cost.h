@@ -15,9 +15,10 @@ namespace vlpg {
 
 // How J_quality (paper eq. 11) is computed.
 enum class QualityMode {
-  // DESIGN.md: a fixed fan of rays over the hfov, a fixed number of samples per ray, each adding
-  // 1 - p_l; samples past the first blocking cell (which adds its own) or off the window add 1
-  // as unseen, and a camera outside the window sees nothing (1).
+  // The default (docs/architecture.md, "Choices the paper leaves open"): a fixed fan of rays
+  // over the hfov, a fixed number of samples per ray, each adding 1 - p_l; samples past the
+  // first blocking cell (which adds its own) or off the window add 1 as unseen, and a camera
+  // outside the window sees nothing (1).
   // Normalised by the sample count, in [0, 1]: seeing more likely cells lowers it.
   kRayFan,
   // The paper as written: the sum of 1 - p_l over the visible FOV cells. Minimising it rewards

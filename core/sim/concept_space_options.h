@@ -11,7 +11,8 @@ namespace vlpg {
 // component of their concept vectors. Matched case-insensitively against categories and aliases.
 std::vector<std::vector<std::string>> builtin_confusable_groups();
 
-// The shape of the simulated embedding space (DESIGN.md, "Simulated encoder and detector").
+// The shape of the simulated embedding space (docs/architecture.md, "Choices the paper leaves
+// open": simulated encoder and detector).
 struct ConceptSpaceOptions {
   int dim = 512;                   // Embedding length, as CLIP ViT-B/32.
   std::uint64_t seed = 7;          // Seeds every concept vector.

@@ -5,9 +5,10 @@
 
 namespace vlpg {
 
-// Simulated time advancing in fixed steps (DESIGN.md, "Clock"): as fast as the CPU allows in
-// evaluation; a service paces the steps to a chosen real-time rate outside core/. Time is kept
-// as a tick count, so it never drifts however many steps are taken.
+// Simulated time advancing in fixed steps (docs/architecture.md, "Choices the paper leaves
+// open"): as fast as the CPU allows in evaluation; a service paces the steps to a chosen
+// real-time rate outside core/. Time is kept as a tick count, so it never drifts however many
+// steps are taken.
 class SimClock {
  public:
   // Throws std::invalid_argument unless 'period_s' is positive and finite.

@@ -14,11 +14,11 @@
 
 namespace vlpg {
 
-// The simulator's stand-in for an open-vocabulary detector (DESIGN.md, "Simulated encoder and
-// detector"). It knows what the camera sees rather than its pixels, so it detects in a CameraView
-// (detect_view); detect() on a frame throws. The box of an object named by the phrase (its
-// category or an alias) is its visible pixel extent, so a partly occluded or cut-off object gets
-// a partial box, with Gaussian noise on every edge. An object seen in fewer than
+// The simulator's stand-in for an open-vocabulary detector (docs/architecture.md, "Choices the
+// paper leaves open"). It knows what the camera sees rather than its pixels, so it detects in a
+// CameraView (detect_view); detect() on a frame throws. The box of an object named by the phrase
+// (its category or an alias) is its visible pixel extent, so a partly occluded or cut-off object
+// gets a partial box, with Gaussian noise on every edge. An object seen in fewer than
 // min_visible_columns columns is missed, a visible one with miss_probability. When the queried
 // object is not detected, a visible object of a confusable category is reported with
 // false_positive_probability and a lower score; as a detector returns its best box only, a

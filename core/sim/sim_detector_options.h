@@ -6,7 +6,7 @@
 namespace vlpg {
 
 // How the simulated detector errs: noisy box edges, misses, false positives on a confusable
-// category (DESIGN.md, "Simulated encoder and detector").
+// category (docs/architecture.md, "Choices the paper leaves open").
 struct SimDetectorOptions {
   ConceptSpaceOptions space;    // Vocabulary and confusable groups (the vectors are not used).
   double box_sigma_px = 2.0;    // Standard deviation of the noise on each box edge, px, >= 0.

@@ -14,9 +14,9 @@
 
 namespace vlpg {
 
-// The simulator's stand-in for CLIP (DESIGN.md, "Simulated encoder and detector"). It knows what
-// the camera sees rather than its pixels, so views are embedded by encode_view(); encode_image()
-// throws. A view embeds as the normalized sum of
+// The simulator's stand-in for CLIP (docs/architecture.md, "Choices the paper leaves open"). It
+// knows what the camera sees rather than its pixels, so views are embedded by encode_view();
+// encode_image() throws. A view embeds as the normalized sum of
 //   (room_weight + wall_weight * uncovered^share_exponent) * room()
 //   + sum over the objects the camera really sees (CameraView.objects, occlusion applied) of
 //     image_share^share_exponent * concept of the object's category,

@@ -6,7 +6,7 @@
 namespace vlpg {
 
 // How the simulated encoder mixes what a view shows into its embedding. The defaults are
-// calibrated for the two-prompt softmax with logit scale 100 (DESIGN.md, "Scores"): an object
+// calibrated for the two-prompt softmax of paper eq. 3 with logit scale 100: an object
 // covering >= 5% of the image scores > 0.9 even in a crowded view, a view without it (and without
 // a confusable object) scores < 0.1 (sim_encoder_test.cc, CalibrationOverRandomViews).
 struct SimEncoderOptions {

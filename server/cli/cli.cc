@@ -52,7 +52,7 @@ Session open_session(const CliOptions& o) {
   auto encoder = std::make_unique<SimEncoder>(world.objects, SimEncoderOptions{});
   GraphStore store = GraphStore::open(o.db);
   store.register_encoder(encoder->id(), encoder->dim(),
-                         "simulated concept encoder (stand-in for CLIP, DESIGN.md)");
+                         "simulated concept encoder (stand-in for CLIP, docs/architecture.md)");
   const SiteId site = store.ensure_site(o.world.filename().string());
   const GraphId graph_id = store.ensure_graph(site, encoder->id());
   store.save_map(site, "map", world.map);

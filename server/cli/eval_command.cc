@@ -65,7 +65,7 @@ PoseGraph load_or_explore(const EvalCommandOptions& o, const SimEncoder& encoder
   const auto open = [&] {
     GraphStore store = GraphStore::open(o.db);
     store.register_encoder(encoder.id(), encoder.dim(),
-                           "simulated concept encoder (stand-in for CLIP, DESIGN.md)");
+                           "simulated concept encoder (stand-in for CLIP, docs/architecture.md)");
     const SiteId site = store.ensure_site(world_site_name(o.world));
     const GraphId graph = store.ensure_graph(site, encoder.id());
     PoseGraphOptions g;

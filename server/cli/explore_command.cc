@@ -142,7 +142,7 @@ ExploreReport explore_into_store(const std::filesystem::path& world_dir,
 
   GraphStore store = GraphStore::open(db_path);
   store.register_encoder(encoder->id(), encoder->dim(),
-                         "simulated concept encoder (stand-in for CLIP, DESIGN.md)");
+                         "simulated concept encoder (stand-in for CLIP, docs/architecture.md)");
   const SiteId site = store.ensure_site(report.site);
   const GraphId graph_id = store.ensure_graph(site, encoder->id());
   PoseGraphOptions graph_options;

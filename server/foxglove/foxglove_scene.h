@@ -22,7 +22,7 @@ nlohmann::json nodes_scene(std::span<const Node> nodes,
                            const std::string& object, double stamp_s);
 
 struct ViewpointSceneOptions {
-  double hfov_rad = 1.5707963267948966;  // The camera's horizontal FOV, rad (DESIGN.md: 90 deg).
+  double hfov_rad = 1.5707963267948966;  // The camera's horizontal FOV, rad (90 deg, as every FOV).
   double range_m = 4.0;                  // The FOV's range, m (serve's fov_range_m).
   int rays = 24;                         // Rays of the FOV fan, >= 2.
 };

@@ -13,7 +13,7 @@ namespace vlpg::server {
 namespace {
 
 constexpr char kSimEncoderDescription[] =
-    "simulated concept encoder (stand-in for CLIP, DESIGN.md)";
+    "simulated concept encoder (stand-in for CLIP, docs/architecture.md)";
 constexpr char kClipEncoderDescription[] = "CLIP (openai/CLIP weights, C++ forward pass on Eigen)";
 constexpr char kMapName[] = "map";
 

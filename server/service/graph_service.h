@@ -34,8 +34,14 @@ struct GraphSummary {
   int dim = 0;
   std::size_t nodes = 0;
   std::size_t edges = 0;
-  std::uint64_t revision = 0;  // Graph changes since start (the seq of the "graph" topic).
+  std::uint64_t revision = 0;  // Node changes so far, persisted (the seq of the "graph" topic).
   double novelty_eps = 0.0;
+};
+
+// The store holds the site's graph under another encoder than the service's (exit code 2).
+class EncoderMismatch : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 // The service's graph and map: the VLPG in memory (embedding matrix contiguous, queried
@@ -43,12 +49,6 @@ struct GraphSummary {
 // (COMMIT) and only then applied in memory, so a failed write leaves both unchanged; writers
 // are serialized, readers share a lock and never wait for a write's fsync. Each change is
 // published on the stream's "graph" topic (seq = revision). Thread-safe.
-// The store holds the site's graph under another encoder than the service's (exit code 2).
-class EncoderMismatch : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
-
 class GraphService {
  public:
   // Opens the world, the encoder and the store of 'options'; explores the world into the
@@ -95,7 +95,8 @@ class GraphService {
   // wal_checkpoint(TRUNCATE); false when a reader kept it from completing.
   bool checkpoint();
   // Runs 'work' with the file's mission store, serialized with every graph write (the file
-  // has one write connection, NOTES.md). 'work' must not call back into this object.
+  // has one write connection: docs/architecture.md, "Storage"). 'work' must not call back into
+  // this object.
   void with_mission_store(const std::function<void(MissionStore&)>& work);
   SiteId site() const { return site_; }
   // The world the graph was built in (the simulated robot's).

@@ -14,7 +14,7 @@
 namespace vlpg {
 namespace {
 
-constexpr double kLogitScale = 100.0;  // CLIP's, DESIGN.md "Scores".
+constexpr double kLogitScale = 100.0;  // CLIP's (ViewpointQueryOptions::logit_scale).
 
 enum Object { kStove, kOven, kBed, kWardrobe, kSofa, kFridge, kTelevision, kPlant };
 
@@ -74,7 +74,8 @@ double cosine(const std::vector<float>& a, const std::vector<float>& b) {
   return ab / std::sqrt(aa * bb);
 }
 
-// The node score of DESIGN.md: softmax over "A photo of {object}" and "A photo of something else".
+// The node score of paper eq. 3: softmax over "A photo of {object}" and "A photo of something
+// else" (docs/architecture.md, "Choices the paper leaves open").
 double probability(const SimEncoder& encoder, const std::vector<float>& view,
                    const std::string& object) {
   const double s_object = cosine(view, encoder.encode_text("A photo of " + object));
