@@ -18,8 +18,11 @@ namespace vlpg {
 using NodeId = std::int64_t;
 
 struct PoseGraphOptions {
-  std::string encoder_id = "sim-concept-v1";  // Embedding space of every node.
-  int dim = 512;                              // Embedding length.
+  // Embedding space of every node: the Encoder::id() of the encoder that made them, required.
+  // No default names one, since an id pins an encoder's options and vocabulary (SimEncoder's
+  // are "sim-concept-v2/d<dim>/s<seed>/<digest>"); queries under another id are refused.
+  std::string encoder_id;
+  int dim = 512;  // Embedding length.
   EmbeddingPrecision precision = EmbeddingPrecision::kFloat32;
   // Paper eq. 2: a view is novel when its cosine similarity to the compared nodes is < eps.
   // 0.995 gives ~1500 nodes per 100 m^2 in frontier exploration at 0.1 s per view (the paper:

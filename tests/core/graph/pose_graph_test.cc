@@ -181,5 +181,17 @@ TEST(PoseGraphTest, OptionsAreValidated) {
   EXPECT_THROW(PoseGraph{o}, std::invalid_argument);
 }
 
+// The default once named "sim-concept-v1", an id no encoder makes (SimEncoder's are
+// "sim-concept-v2/..."): a graph must be told whose embeddings it holds.
+TEST(PoseGraphTest, DefaultOptionsNameNoEncoder) {
+  EXPECT_EQ(PoseGraphOptions{}.encoder_id, "");
+  try {
+    PoseGraph graph{PoseGraphOptions{}};
+    FAIL() << "a graph without an encoder id was built";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("encoder_id"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace vlpg
