@@ -16,7 +16,7 @@ namespace vlpg::server {
 namespace {
 
 const std::filesystem::path kWorld =
-    std::filesystem::path(__FILE__).parent_path().parent_path().parent_path() /
+    std::filesystem::path(__FILE__).parent_path().parent_path().parent_path().parent_path() /
     "server/worlds/two_bedroom_house";
 
 std::filesystem::path scratch(const std::string& name) {

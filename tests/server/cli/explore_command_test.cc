@@ -13,7 +13,7 @@ namespace vlpg::server {
 namespace {
 
 const std::filesystem::path kDefaultWorld =
-    std::filesystem::path(__FILE__).parent_path().parent_path().parent_path() /
+    std::filesystem::path(__FILE__).parent_path().parent_path().parent_path().parent_path() /
     "server/worlds/two_bedroom_house";
 
 TEST(ExploreCommandTest, ExploresTheDefaultWorldIntoTheStore) {

@@ -10,7 +10,7 @@ namespace vlpg::server {
 namespace {
 
 const std::filesystem::path kRepo =
-    std::filesystem::path(__FILE__).parent_path().parent_path().parent_path();
+    std::filesystem::path(__FILE__).parent_path().parent_path().parent_path().parent_path();
 
 class WorldSpecJsonTest : public ::testing::Test {
  protected:
