@@ -5,6 +5,9 @@ project(vlpg_nav VERSION 0.1.0 LANGUAGES CXX)
 option(VLPG_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(VLPG_BUILD_BENCH "Build the Google Benchmark suites (needs libfaiss-dev)" ON)
 option(VLPG_WERROR "Treat compiler warnings as errors" ON)
+# Builds only the libFuzzer targets of tests/fuzz (needs clang; docs/fuzzing.md): the parsers'
+# translation units, nothing else, in a build tree of their own (the 'fuzz' presets).
+option(VLPG_FUZZ "Build only the libFuzzer targets (tests/fuzz) instead of the project" OFF)
 # The instruction set for every target (Eigen code built for different ones must not be mixed).
 # Empty: the compiler's portable x86-64 baseline (SSE2), what CI and the Docker image build.
 # On the robot, -DVLPG_MARCH=native (or x86-64-v3 / x86-64-v4) makes CLIP 2-3x faster (README).
@@ -55,6 +58,12 @@ set_target_properties(vlpg_nlopt_cxx PROPERTIES IMPORTED_LOCATION "${VLPG_NLOPT_
 find_package(SQLite3 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(Threads REQUIRED)
+
+if(VLPG_FUZZ)
+  enable_testing()
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 
 add_subdirectory(core)
 add_subdirectory(db)

@@ -13,6 +13,7 @@ packages=(
   nlohmann-json3-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   clang-format clang-tidy
+  clang-14 libfuzzer-14-dev libclang-rt-14-dev
   docker-compose
   libfaiss-dev libopenblas-dev liblapack-dev
   chromium nodejs

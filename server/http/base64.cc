@@ -61,6 +61,10 @@ std::optional<std::string> base64_decode(std::string_view text) {
       v[j] = decode_char(c);
       if (v[j] < 0) return std::nullopt;
     }
+    // Canonical text leaves the bits after the last byte zero ("QR==" is not "QQ==" = "A").
+    if ((padding == 1 && (v[2] & 3) != 0) || (padding == 2 && (v[1] & 15) != 0)) {
+      return std::nullopt;
+    }
     const std::uint32_t n = static_cast<std::uint32_t>(v[0] << 18 | v[1] << 12 | v[2] << 6 | v[3]);
     out += static_cast<char>(n >> 16 & 255);
     if (padding < 2) out += static_cast<char>(n >> 8 & 255);

@@ -22,7 +22,9 @@ const std::string* RouteRequest::query(const std::string& name) const {
 HttpResponse json_response(unsigned status, const nlohmann::json& body) {
   HttpResponse r;
   r.status = status;
-  r.body = body.dump();
+  // Strings may echo request bytes that are not UTF-8 (a path, a query value): they are sent
+  // with U+FFFD in place of the invalid bytes rather than failing the response.
+  r.body = body.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   return r;
 }
 

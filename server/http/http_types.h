@@ -39,7 +39,8 @@ struct RouteRequest {
   const std::string* query(const std::string& name) const;
 };
 
-// 'body' serialized as the JSON response body with 'status'.
+// 'body' serialized as the JSON response body with 'status'; bytes of its strings that are not
+// UTF-8 are replaced by U+FFFD.
 HttpResponse json_response(unsigned status, const nlohmann::json& body);
 
 // Splits 'target' into the path and its decoded query parameters.

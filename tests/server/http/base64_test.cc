@@ -20,5 +20,15 @@ TEST(Base64Test, RoundTripsAndRejectsNonCanonicalText) {
   EXPECT_FALSE(base64_decode("YW!j"));
 }
 
+// Found by tests/fuzz/base64_fuzzer (corpus/base64/crash_nonzero_pad_bits.txt): text whose
+// padded quantum has non-zero bits after the last byte decoded as if they were zero.
+TEST(Base64Test, RejectsNonZeroBitsAfterTheLastByte) {
+  EXPECT_EQ(base64_decode("QQ=="), "A");
+  EXPECT_FALSE(base64_decode("QR=="));
+  EXPECT_FALSE(base64_decode("AGT/MgBkzI=="));
+  EXPECT_EQ(base64_decode("QUI="), "AB");
+  EXPECT_FALSE(base64_decode("QUJ="));
+}
+
 }  // namespace
 }  // namespace vlpg::server::http
