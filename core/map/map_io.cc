@@ -11,6 +11,7 @@
 #include <optional>
 #include <sstream>
 #include <string_view>
+#include <system_error>
 #include <vector>
 
 namespace vlpg {
@@ -70,6 +71,11 @@ std::string_view strip_comment(std::string_view line) {
 }
 
 std::string read_file(const fs::path& path, const std::string& field) {
+  // A folder opens but throws std::ios_failure on the first read; devices and pipes may never end.
+  std::error_code ec;
+  if (!fs::is_regular_file(path, ec)) {
+    throw MapIoError(path, field, "'" + path.string() + "' is not a regular file");
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) throw MapIoError(path, field, "cannot open file '" + path.string() + "'");
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
@@ -234,6 +240,12 @@ PgmImage read_pgm(const fs::path& file) {
                          std::to_string(image.maxval) + " unsupported (8-bit only)");
   }
   const auto n = static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height);
+  // Either raster takes at least a byte per pixel: a header cannot make us allocate more.
+  if (n > bytes.size()) {
+    throw MapIoError(file, "image",
+                     "PGM of " + std::to_string(n) + " pixels in a file of " +
+                         std::to_string(bytes.size()) + " bytes");
+  }
   image.pixels.resize(n);
   if (binary) {
     // Exactly one whitespace byte separates the header from the raster.

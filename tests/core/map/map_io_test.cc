@@ -243,5 +243,26 @@ TEST_F(MapIoTest, MissingOrBrokenFilesAreNamed) {
   expect_error(yaml, "image", "P6");
 }
 
+// Found by tests/fuzz/map_server_fuzzer (corpus/map_server/crash_image_is_a_folder.txt): an image
+// name that resolves to a folder ("image: ." or a NUL byte) threw std::ios_failure, not MapIoError.
+TEST_F(MapIoTest, AnImageThatIsNotAFileIsNamed) {
+  fs::create_directories(dir_ / "folder.pgm");
+  std::string yaml = kValidYaml;
+  yaml.replace(yaml.find("small.pgm"), 9, "folder.pgm");
+  expect_error(write_yaml(yaml), "image", "not a regular file");
+  // The path holds the NUL, so what() ends there; the field still names the image.
+  yaml.replace(yaml.find("folder.pgm"), 10, std::string("\0small.pgm", 10));
+  expect_error(write_yaml(yaml), "image", dir_.string());
+}
+
+// A header may not claim more pixels than its file holds bytes: no allocation from the header.
+TEST_F(MapIoTest, APgmHeaderLargerThanItsFileIsRefused) {
+  const fs::path yaml = write_yaml(kValidYaml);
+  write("small.pgm", "P5\n60000 60000\n255\n\x01\x02");
+  expect_error(yaml, "image", "3600000000 pixels");
+  write("small.pgm", "P2\n60000 60000\n255\n1 2");
+  expect_error(yaml, "image", "3600000000 pixels");
+}
+
 }  // namespace
 }  // namespace vlpg
