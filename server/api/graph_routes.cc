@@ -1,10 +1,10 @@
 #include <chrono>
 #include <nlohmann/json.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "core/perception/image_decode.h"
 #include "server/api/error_mapping.h"
 #include "server/api/serve_context.h"
 #include "server/http/api_error.h"
@@ -93,9 +93,13 @@ std::vector<float> node_embedding(const GraphService& graph, const json& body) {
   }
   const auto bytes = http::base64_decode(http::string_value(*jpeg, "jpeg"));
   if (!bytes) throw ApiError(422, "invalid_value", "jpeg is not valid base64", "jpeg");
-  const std::vector<unsigned char> buffer(bytes->begin(), bytes->end());
-  const cv::Mat image = buffer.empty() ? cv::Mat() : cv::imdecode(buffer, cv::IMREAD_COLOR);
-  if (image.empty()) throw ApiError(422, "invalid_image", "jpeg is not a decodable image", "jpeg");
+  cv::Mat image;
+  try {
+    const auto* data = reinterpret_cast<const unsigned char*>(bytes->data());
+    image = decode_image({data, bytes->size()});
+  } catch (const ImageDecodeError& e) {
+    throw ApiError(422, "invalid_image", std::string("jpeg: ") + e.what(), "jpeg");
+  }
   return graph.embed_image(image);
 }
 

@@ -1,7 +1,6 @@
 #include "server/robot/remote_robot_driver.h"
 
-#include <opencv2/imgcodecs.hpp>
-#include <vector>
+#include "core/perception/image_decode.h"
 
 namespace vlpg::server::robot {
 
@@ -32,10 +31,12 @@ std::optional<cv::Mat> RemoteRobotDriver::take_frame() {
   const RobotSnapshot& s = robot_.snapshot();
   if (!s.frame || s.frame_count == frames_taken_) return std::nullopt;
   frames_taken_ = s.frame_count;
-  const std::vector<unsigned char> bytes(s.frame->jpeg.begin(), s.frame->jpeg.end());
-  cv::Mat image = cv::imdecode(bytes, cv::IMREAD_COLOR);
-  if (image.empty()) return std::nullopt;  // Not a JPEG after all; the next one may be.
-  return image;
+  const auto* data = reinterpret_cast<const unsigned char*>(s.frame->jpeg.data());
+  try {
+    return decode_image({data, s.frame->jpeg.size()});
+  } catch (const ImageDecodeError&) {
+    return std::nullopt;  // Not a camera-sized JPEG after all; the next one may be.
+  }
 }
 
 std::optional<Pose2> RemoteRobotDriver::true_pose() const {

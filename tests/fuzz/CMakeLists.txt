@@ -39,6 +39,7 @@ set(VLPG_FUZZ_PROJECT_SOURCES
   core/perception/clip/unicode_class.cc
   core/perception/clip/unicode_tables.cc
   core/perception/clip/utf8.cc
+  core/perception/image_decode.cc
   server/api/map_json.cc
   server/api/mission_json.cc
   server/foxglove/foxglove_protocol.cc
