@@ -12,6 +12,9 @@
 #include "core/graph/viewpoint_query.h"
 #include "core/nav/exploration.h"
 #include "core/nav/mission_controller.h"
+#include "core/options/option_checks.h"
+#include "core/perception/detection.h"
+#include "core/perception/query_prompt.h"
 #include "core/planning/centering/bbox_depth.h"
 #include "core/sim/column_camera.h"
 #include "core/sim/sim_detector.h"
@@ -54,19 +57,14 @@ void drive(MissionController& controller, SimulatedRobot& robot, std::vector<Pos
 }  // namespace
 
 void EpisodeRunnerOptions::validate() const {
+  const OptionChecks checks("EpisodeRunnerOptions");
   mission.validate();
   robot.validate();
   scenario.validate();
   ground_truth.validate();
   frontier.validate();
-  if (!(std::isfinite(approach_distance_m) && approach_distance_m > 0.0)) {
-    throw std::invalid_argument("EpisodeRunnerOptions.approach_distance_m must be positive, got " +
-                                std::to_string(approach_distance_m));
-  }
-  if (trajectory_stride < 1) {
-    throw std::invalid_argument("EpisodeRunnerOptions.trajectory_stride must be >= 1, got " +
-                                std::to_string(trajectory_stride));
-  }
+  checks.positive(approach_distance_m, "approach_distance_m");
+  checks.require(trajectory_stride >= 1, "trajectory_stride", trajectory_stride, ">= 1");
 }
 
 EpisodeRunner::EpisodeRunner(const World& world, std::string world_name, const PoseGraph& graph,
@@ -98,8 +96,8 @@ EpisodeRecord EpisodeRunner::run(const EpisodeSpec& spec) const {
   const WallClock::time_point wall_start = WallClock::now();
   // The nominal initial viewpoint decides where the occluder goes and which instance moves.
   ViewpointQuery query(world_.map, options_.mission.query);
-  const std::vector<float> prompt = encoder_.encode_text("A photo of " + spec.object);
-  const std::vector<float> other = encoder_.encode_text("A photo of something else");
+  const std::vector<float> prompt = encoder_.encode_text(object_prompt(spec.object));
+  const std::vector<float> other = encoder_.encode_text(other_prompt());
   const ViewpointQueryResult r = query.run(graph_, {encoder_.id(), prompt, other});
   const Pose2 viewpoint = r.clusters.empty() ? nominal_start_ : r.clusters.front().best.pose;
   const ColumnCamera camera(world_, options_.robot.camera);
@@ -134,8 +132,7 @@ EpisodeRecord EpisodeRunner::run(const EpisodeSpec& spec) const {
   }
   if (out.mission.detection) {
     const Detection& d = *out.mission.detection;
-    e.pixel_error_px =
-        std::abs(0.5 * (d.u_min + d.u_max + 1) - 0.5 * options_.robot.camera.image_width);
+    e.pixel_error_px = pixel_error_px(d, options_.robot.camera.image_width);
   }
   e.angular_error_deg = gt.angular_error_deg;
   e.sae_term = sae_term(e.success, gt.angular_error_deg);
@@ -214,7 +211,7 @@ EpisodeRunner::Outcome EpisodeRunner::run_frontier(const EpisodeSpec& spec,
   // Approach the detection: the object point at the box centre's bearing and map range.
   const CameraModel model(ro.camera);
   const auto& [detection, estimated] = *found;
-  const double u = 0.5 * (detection.u_min + detection.u_max + 1);
+  const double u = box_centre_u(detection);
   const double bearing = estimated.theta + model.bearing_of_column(u);
   const double range =
       bbox_range(scenario.world.map, estimated, u, model).value_or(ro.camera.max_range_m);

@@ -11,6 +11,7 @@
 #include "core/eval/map_canvas.h"
 #include "core/eval/sae.h"
 #include "core/geometry/fov_rasterizer.h"
+#include "core/options/option_checks.h"
 #include "core/sim/category_palette.h"
 #include "core/sim/concept_space.h"
 #include "core/sim/object_match.h"
@@ -240,16 +241,16 @@ cv::Mat scaled_to_width(const cv::Mat& image, int width) {
 }  // namespace
 
 void EvalFigureOptions::validate() const {
-  require(pixels_per_meter > 0.0 && std::isfinite(pixels_per_meter),
-          "EvalFigureOptions.pixels_per_meter must be positive and finite");
-  require(margin_m >= 0.0 && std::isfinite(margin_m), "EvalFigureOptions.margin_m must be >= 0");
+  const OptionChecks checks("EvalFigureOptions");
+  checks.positive(pixels_per_meter, "pixels_per_meter");
+  checks.non_negative(margin_m, "margin_m");
   camera.validate();
-  require(heatmap_alpha >= 0.0 && heatmap_alpha <= 1.0,
-          "EvalFigureOptions.heatmap_alpha must be in [0, 1]");
-  require(fov_alpha >= 0.0 && fov_alpha <= 1.0, "EvalFigureOptions.fov_alpha must be in [0, 1]");
-  require(trajectory_thickness_px >= 1, "EvalFigureOptions.trajectory_thickness_px must be >= 1");
-  require(legend_width_px >= 120, "EvalFigureOptions.legend_width_px must be >= 120");
-  require(font_scale > 0.0, "EvalFigureOptions.font_scale must be > 0");
+  checks.probability(heatmap_alpha, "heatmap_alpha");
+  checks.probability(fov_alpha, "fov_alpha");
+  checks.require(trajectory_thickness_px >= 1, "trajectory_thickness_px", trajectory_thickness_px,
+                 ">= 1");
+  checks.require(legend_width_px >= 120, "legend_width_px", legend_width_px, ">= 120");
+  checks.require(font_scale > 0.0, "font_scale", font_scale, "> 0");
 }
 
 cv::Mat draw_episode_figure(const World& world, const EpisodeRecord& record,
@@ -273,11 +274,12 @@ cv::Mat draw_episode_figure(const World& world, const EpisodeRecord& record,
 }
 
 void GridFigureOptions::validate() const {
+  const OptionChecks checks("GridFigureOptions");
   tile.validate();
-  require(columns >= 1, "GridFigureOptions.columns must be >= 1");
-  require(tile_width_px >= 100, "GridFigureOptions.tile_width_px must be >= 100");
-  require(title_height_px >= 20, "GridFigureOptions.title_height_px must be >= 20");
-  require(header_height_px >= 20, "GridFigureOptions.header_height_px must be >= 20");
+  checks.require(columns >= 1, "columns", columns, ">= 1");
+  checks.require(tile_width_px >= 100, "tile_width_px", tile_width_px, ">= 100");
+  checks.require(title_height_px >= 20, "title_height_px", title_height_px, ">= 20");
+  checks.require(header_height_px >= 20, "header_height_px", header_height_px, ">= 20");
 }
 
 cv::Mat draw_episode_grid(const World& world, const std::vector<EpisodeRecord>& episodes,

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/geometry/angle.h"
+#include "core/options/option_checks.h"
 #include "core/sim/concept_space.h"
 #include "core/sim/object_match.h"
 
@@ -41,10 +42,8 @@ void check_view_indices(const World& world, const CameraView& view) {
 }  // namespace
 
 void GroundTruthOptions::validate() const {
-  if (min_visible_columns < 1) {
-    throw std::invalid_argument("GroundTruthOptions.min_visible_columns must be >= 1, got " +
-                                std::to_string(min_visible_columns));
-  }
+  const OptionChecks checks("GroundTruthOptions");
+  checks.require(min_visible_columns >= 1, "min_visible_columns", min_visible_columns, ">= 1");
 }
 
 Eigen::Vector2d object_center(const WorldObject& object) {

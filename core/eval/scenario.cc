@@ -6,6 +6,7 @@
 
 #include "core/eval/ground_truth.h"
 #include "core/geometry/angle.h"
+#include "core/options/option_checks.h"
 #include "core/planning/costmap.h"
 #include "core/planning/global/planner_error.h"
 #include "core/planning/global/theta_star.h"
@@ -13,13 +14,6 @@
 
 namespace vlpg {
 namespace {
-
-void require(bool ok, const char* field, double value, const char* rule) {
-  if (!ok) {
-    throw std::invalid_argument(std::string("ScenarioOptions.") + field + " must be " + rule +
-                                ", got " + std::to_string(value));
-  }
-}
 
 // Whether every map cell under 'footprint' is free in 'map' or lies under 'old_footprint'.
 bool lands_on_floor(const OccupancyGrid& map, const std::vector<Eigen::Vector2d>& footprint,
@@ -131,22 +125,22 @@ std::optional<Perturbation> parse_perturbation(std::string_view name) {
 }
 
 void ScenarioOptions::validate() const {
+  const OptionChecks checks("ScenarioOptions");
   occluder.validate();
-  require(occluder_fraction > 0.0 && occluder_fraction < 1.0, "occluder_fraction",
-          occluder_fraction, "in (0, 1)");
-  require(displace_min_m >= 0.0 && std::isfinite(displace_min_m), "displace_min_m", displace_min_m,
-          ">= 0");
-  require(displace_max_m >= displace_min_m && std::isfinite(displace_max_m), "displace_max_m",
-          displace_max_m, ">= displace_min_m");
+  checks.require(occluder_fraction > 0.0 && occluder_fraction < 1.0, "occluder_fraction",
+                 occluder_fraction, "in (0, 1)");
+  checks.non_negative(displace_min_m, "displace_min_m");
+  checks.require(displace_max_m >= displace_min_m && std::isfinite(displace_max_m),
+                 "displace_max_m", displace_max_m, ">= displace_min_m");
   for (const auto& [value, name] : {std::pair{start_sigma_xy_m, "start_sigma_xy_m"},
                                     std::pair{start_sigma_theta_rad, "start_sigma_theta_rad"},
                                     std::pair{odometry_relative_sigma, "odometry_relative_sigma"},
                                     std::pair{odometry_xy_sigma_m, "odometry_xy_sigma_m"},
                                     std::pair{odometry_theta_sigma_rad, "odometry_theta_sigma_rad"},
                                     std::pair{clearance_m, "clearance_m"}}) {
-    require(std::isfinite(value) && value >= 0.0, name, value, ">= 0");
+    checks.require(std::isfinite(value) && value >= 0.0, name, value, ">= 0");
   }
-  require(max_tries >= 1, "max_tries", max_tries, ">= 1");
+  checks.require(max_tries >= 1, "max_tries", max_tries, ">= 1");
 }
 
 Scenario make_scenario(const World& world, Perturbation perturbation, std::size_t target,

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
-#include <string>
+
+#include "core/options/option_checks.h"
 
 namespace vlpg {
 namespace {
@@ -12,25 +12,18 @@ namespace {
 // bearing_of_column(width), which round either way, stay in the FOV.
 constexpr double kFovEdgeToleranceRad = 1e-12;
 
-void require(bool ok, const std::string& field, double value, const std::string& range) {
-  if (!ok) {
-    throw std::invalid_argument("CameraOptions." + field + " = " + std::to_string(value) +
-                                " must be " + range);
-  }
-}
-
 }  // namespace
 
 void CameraOptions::validate() const {
-  require(std::isfinite(hfov_rad) && hfov_rad > 0.0 && hfov_rad < kPi, "hfov_rad", hfov_rad,
-          "in (0, pi)");
-  require(image_width > 0, "image_width", image_width, "> 0");
-  require(image_height > 0, "image_height", image_height, "> 0");
-  require(std::isfinite(max_range_m) && max_range_m > 0.0, "max_range_m", max_range_m,
-          "finite and > 0");
-  require(std::isfinite(height_m) && height_m >= 0.0, "height_m", height_m, "finite and >= 0");
-  require(std::isfinite(pitch_rad) && std::abs(pitch_rad) < kPi / 2.0, "pitch_rad", pitch_rad,
-          "in (-pi/2, pi/2)");
+  const OptionChecks checks("CameraOptions");
+  checks.require(std::isfinite(hfov_rad) && hfov_rad > 0.0 && hfov_rad < kPi, "hfov_rad", hfov_rad,
+                 "in (0, pi)");
+  checks.require(image_width > 0, "image_width", image_width, "> 0");
+  checks.require(image_height > 0, "image_height", image_height, "> 0");
+  checks.positive(max_range_m, "max_range_m");
+  checks.non_negative(height_m, "height_m");
+  checks.require(std::isfinite(pitch_rad) && std::abs(pitch_rad) < kPi / 2.0, "pitch_rad",
+                 pitch_rad, "in (-pi/2, pi/2)");
 }
 
 CameraModel::CameraModel(CameraOptions options) : options_(options) {

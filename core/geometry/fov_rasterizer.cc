@@ -7,7 +7,8 @@
 #include <cstring>
 #include <limits>
 #include <stdexcept>
-#include <string>
+
+#include "core/options/option_checks.h"
 
 namespace vlpg {
 namespace {
@@ -139,13 +140,6 @@ std::vector<std::uint8_t> blocking_mask(const OccupancyGrid& grid, bool unknown_
     }
   }
   return mask;
-}
-
-void require(bool ok, const std::string& field, double value, const std::string& range) {
-  if (!ok) {
-    throw std::invalid_argument("FovOptions." + field + " = " + std::to_string(value) +
-                                " must be " + range);
-  }
 }
 
 }  // namespace
@@ -317,10 +311,10 @@ class FovRasterizer::Sweep {
 };
 
 void FovOptions::validate() const {
-  require(std::isfinite(hfov_rad) && hfov_rad > 0.0 && hfov_rad < kPi, "hfov_rad", hfov_rad,
-          "in (0, pi)");
-  require(std::isfinite(max_range_m) && max_range_m > 0.0, "max_range_m", max_range_m,
-          "finite and > 0");
+  const OptionChecks checks("FovOptions");
+  checks.require(std::isfinite(hfov_rad) && hfov_rad > 0.0 && hfov_rad < kPi, "hfov_rad", hfov_rad,
+                 "in (0, pi)");
+  checks.positive(max_range_m, "max_range_m");
 }
 
 FovRasterizer::FovRasterizer(const OccupancyGrid& grid, FovOptions options)

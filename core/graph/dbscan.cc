@@ -1,8 +1,6 @@
 #include "core/graph/dbscan.h"
 
-#include <cmath>
-#include <stdexcept>
-#include <string>
+#include "core/options/option_checks.h"
 
 namespace vlpg {
 namespace {
@@ -24,14 +22,9 @@ std::vector<std::vector<int>> neighbourhoods(std::span<const Eigen::Vector4d> po
 }  // namespace
 
 void DbscanOptions::validate() const {
-  if (!(eps > 0.0) || !std::isfinite(eps)) {
-    throw std::invalid_argument("DbscanOptions.eps must be finite and > 0, got " +
-                                std::to_string(eps));
-  }
-  if (min_samples < 1) {
-    throw std::invalid_argument("DbscanOptions.min_samples must be >= 1, got " +
-                                std::to_string(min_samples));
-  }
+  const OptionChecks checks("DbscanOptions");
+  checks.positive(eps, "eps");
+  checks.require(min_samples >= 1, "min_samples", min_samples, ">= 1");
 }
 
 std::vector<int> dbscan(std::span<const Eigen::Vector4d> points, const DbscanOptions& options) {

@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 #include <string>
 
 #include "core/graph/graph_error.h"
 #include "core/graph/top_k.h"
+#include "core/options/option_checks.h"
 
 namespace vlpg {
 namespace {
@@ -31,16 +31,12 @@ std::vector<float> normalized(std::span<const float> embedding) {
 }  // namespace
 
 void PoseGraphOptions::validate() const {
-  if (encoder_id.empty()) throw std::invalid_argument("PoseGraphOptions.encoder_id is empty");
-  if (dim <= 0) throw std::invalid_argument("PoseGraphOptions.dim must be > 0");
-  if (!(novelty_eps > -1.0 && novelty_eps <= 1.0)) {
-    throw std::invalid_argument("PoseGraphOptions.novelty_eps must be in (-1, 1], got " +
-                                std::to_string(novelty_eps));
-  }
-  if (!(novelty_radius_m > 0.0) || !std::isfinite(novelty_radius_m)) {
-    throw std::invalid_argument("PoseGraphOptions.novelty_radius_m must be finite and > 0, got " +
-                                std::to_string(novelty_radius_m));
-  }
+  const OptionChecks checks("PoseGraphOptions");
+  if (encoder_id.empty()) checks.fail("encoder_id", "is empty");
+  checks.require(dim > 0, "dim", dim, "> 0");
+  checks.require(novelty_eps > -1.0 && novelty_eps <= 1.0, "novelty_eps", novelty_eps,
+                 "in (-1, 1]");
+  checks.positive(novelty_radius_m, "novelty_radius_m");
 }
 
 PoseGraph::PoseGraph(PoseGraphOptions options)

@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
 
 #include "core/graph/graph_error.h"
 #include "core/graph/top_k.h"
+#include "core/options/option_checks.h"
 
 namespace vlpg {
 namespace {
@@ -31,13 +31,9 @@ double dot(std::span<const float> a, const std::vector<double>& b) {
 }  // namespace
 
 void ViewpointQueryOptions::validate() const {
-  if (top_k < 1) {
-    throw std::invalid_argument("ViewpointQueryOptions.top_k must be >= 1, got " +
-                                std::to_string(top_k));
-  }
-  if (!(logit_scale > 0.0) || !std::isfinite(logit_scale)) {
-    throw std::invalid_argument("ViewpointQueryOptions.logit_scale must be finite and > 0");
-  }
+  const OptionChecks checks("ViewpointQueryOptions");
+  checks.require(top_k >= 1, "top_k", top_k, ">= 1");
+  checks.positive(logit_scale, "logit_scale");
   dbscan.validate();
   fov.validate();
 }

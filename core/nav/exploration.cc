@@ -12,6 +12,7 @@
 #include "core/nav/exploration_map.h"
 #include "core/nav/frontier.h"
 #include "core/nav/rotation_shim.h"
+#include "core/options/option_checks.h"
 #include "core/planning/costmap.h"
 #include "core/planning/global/planner_error.h"
 #include "core/planning/global/theta_star.h"
@@ -46,11 +47,6 @@ class Explorer {
   ExplorationResult run();
 
  private:
-  static const ExplorationOptions& validated(const ExplorationOptions& options) {
-    options.validate();
-    return options;
-  }
-
   void observe();
   void refresh_maps(bool force);
   void offer_node();

@@ -1,22 +1,9 @@
 #include "core/nav/exploration_options.h"
 
-#include <cmath>
-#include <stdexcept>
-#include <string>
-
 #include "core/geometry/angle.h"
+#include "core/options/option_checks.h"
 
 namespace vlpg {
-namespace {
-
-void require_positive(double value, const char* field) {
-  if (!std::isfinite(value) || value <= 0.0) {
-    throw std::invalid_argument(std::string("ExplorationOptions.") + field +
-                                " must be positive and finite, got " + std::to_string(value));
-  }
-}
-
-}  // namespace
 
 WaypointFollowerOptions ExplorationOptions::default_follower() {
   WaypointFollowerOptions follower;
@@ -32,16 +19,17 @@ WaypointFollowerOptions ExplorationOptions::default_follower() {
 }
 
 void ExplorationOptions::validate() const {
-  require_positive(node_period_s, "node_period_s");
-  require_positive(max_sim_time_s, "max_sim_time_s");
-  require_positive(sensor_range_m, "sensor_range_m");
-  require_positive(map_update_period_s, "map_update_period_s");
-  require_positive(replan_period_s, "replan_period_s");
-  require_positive(stuck_timeout_s, "stuck_timeout_s");
-  require_positive(blacklist_radius_m, "blacklist_radius_m");
-  require_positive(rotate_in_place_rad, "rotate_in_place_rad");
-  require_positive(rotate_gain_per_s, "rotate_gain_per_s");
-  require_positive(progress_period_s, "progress_period_s");
+  const OptionChecks checks("ExplorationOptions");
+  checks.positive(node_period_s, "node_period_s");
+  checks.positive(max_sim_time_s, "max_sim_time_s");
+  checks.positive(sensor_range_m, "sensor_range_m");
+  checks.positive(map_update_period_s, "map_update_period_s");
+  checks.positive(replan_period_s, "replan_period_s");
+  checks.positive(stuck_timeout_s, "stuck_timeout_s");
+  checks.positive(blacklist_radius_m, "blacklist_radius_m");
+  checks.positive(rotate_in_place_rad, "rotate_in_place_rad");
+  checks.positive(rotate_gain_per_s, "rotate_gain_per_s");
+  checks.positive(progress_period_s, "progress_period_s");
   limits.validate();
   robot.validate();
   camera.validate();
@@ -50,9 +38,8 @@ void ExplorationOptions::validate() const {
   search.validate();
   follower.validate();
   if (!costmap.unknown_is_obstacle) {
-    throw std::invalid_argument(
-        "ExplorationOptions.costmap.unknown_is_obstacle must be true: the robot never drives "
-        "into unseen space");
+    checks.fail("costmap.unknown_is_obstacle",
+                "must be true: the robot never drives into unseen space");
   }
 }
 

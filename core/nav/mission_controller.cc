@@ -8,6 +8,8 @@
 
 #include "core/geometry/angle.h"
 #include "core/nav/rotation_shim.h"
+#include "core/options/option_checks.h"
+#include "core/perception/query_prompt.h"
 #include "core/planning/centering/bbox_depth.h"
 #include "core/planning/global/planner_error.h"
 #include "core/planning/global/theta_star.h"
@@ -19,18 +21,11 @@ namespace {
 
 constexpr double kStuckProgressM = 0.25;  // A goal this much closer resets the stuck timer, m.
 
-const MissionOptions& validated(const MissionOptions& options) {
-  options.validate();
-  return options;
-}
-
 std::string format_pose(const Pose2& p) {
   char buffer[96];
   std::snprintf(buffer, sizeof(buffer), "(%.2f, %.2f, %.0f deg)", p.x, p.y, rad_to_deg(p.theta));
   return buffer;
 }
-
-double box_centre_u(const Detection& d) { return 0.5 * (d.u_min + d.u_max + 1); }
 
 // Where the local window of a cluster is centred: half the camera range in front of its best
 // viewpoint, where the cluster's views overlap (the object is in front of them, not at them).
@@ -68,8 +63,8 @@ void MissionController::start() {
     return;
   }
   ViewpointQuery query(*context_.prior_map, options_.query);
-  const std::vector<float> prompt = context_.encoder->encode_text("A photo of " + object_);
-  const std::vector<float> other = context_.encoder->encode_text("A photo of something else");
+  const std::vector<float> prompt = context_.encoder->encode_text(object_prompt(object_));
+  const std::vector<float> other = context_.encoder->encode_text(other_prompt());
   ViewpointQueryResult r = query.run(*context_.graph, {context_.encoder->id(), prompt, other});
   if (r.clusters.empty()) {
     finish(MissionState::kAborted, MissionFailure::kNotFound,

@@ -2,27 +2,18 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
-#include <string>
 
 #include "core/geometry/angle.h"
+#include "core/options/option_checks.h"
 
 namespace vlpg {
 
 void RotationShimOptions::validate() const {
-  const auto positive = [](double value, const char* name) {
-    if (!(std::isfinite(value) && value > 0.0)) {
-      throw std::invalid_argument(std::string("RotationShimOptions.") + name +
-                                  " must be positive and finite, got " + std::to_string(value));
-    }
-  };
-  positive(rotate_in_place_rad, "rotate_in_place_rad");
-  positive(rotate_gain_per_s, "rotate_gain_per_s");
-  positive(max_turn_radps, "max_turn_radps");
-  if (!(std::isfinite(min_distance_m) && min_distance_m >= 0.0)) {
-    throw std::invalid_argument("RotationShimOptions.min_distance_m must be >= 0, got " +
-                                std::to_string(min_distance_m));
-  }
+  const OptionChecks checks("RotationShimOptions");
+  checks.positive(rotate_in_place_rad, "rotate_in_place_rad");
+  checks.positive(rotate_gain_per_s, "rotate_gain_per_s");
+  checks.positive(max_turn_radps, "max_turn_radps");
+  checks.non_negative(min_distance_m, "min_distance_m");
 }
 
 UnicycleCommand rotate_towards(const Pose2& robot, const Eigen::Vector2d& target,

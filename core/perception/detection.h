@@ -16,6 +16,14 @@ struct Detection {
   std::string label;   // The object phrase that was asked for.
 };
 
+// The column of the box centre, pixels: halfway between the left edge of column u_min and the
+// right edge of column u_max (the bounds are inclusive, hence the + 1).
+double box_centre_u(const Detection& detection);
+
+// The paper's pixel error (Table I): how far the box centre lies from the middle of an image
+// 'image_width' pixels wide, pixels.
+double pixel_error_px(const Detection& detection, int image_width);
+
 }  // namespace vlpg
 
 #endif  // VLPG_CORE_PERCEPTION_DETECTION_H_

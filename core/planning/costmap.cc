@@ -5,27 +5,18 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/options/option_checks.h"
+
 namespace vlpg {
-namespace {
-
-void require(bool ok, const char* field, double value, const char* expected) {
-  if (!ok) {
-    throw std::invalid_argument(std::string("CostmapOptions.") + field + " = " +
-                                std::to_string(value) + ": expected " + expected);
-  }
-}
-
-}  // namespace
 
 void CostmapOptions::validate() const {
-  require(std::isfinite(robot_radius_m) && robot_radius_m >= 0.0, "robot_radius_m", robot_radius_m,
-          "a finite value >= 0");
-  require(std::isfinite(clearance_radius_m) && clearance_radius_m >= robot_radius_m,
-          "clearance_radius_m", clearance_radius_m, "a finite value >= robot_radius_m");
-  require(inscribed_cost >= 0.0 && inscribed_cost < 1.0, "inscribed_cost", inscribed_cost,
-          "a value in [0, 1)");
-  require(std::isfinite(cost_decay_per_m) && cost_decay_per_m >= 0.0, "cost_decay_per_m",
-          cost_decay_per_m, "a finite value >= 0");
+  const OptionChecks checks("CostmapOptions");
+  checks.non_negative(robot_radius_m, "robot_radius_m");
+  checks.require(std::isfinite(clearance_radius_m) && clearance_radius_m >= robot_radius_m,
+                 "clearance_radius_m", clearance_radius_m, "a finite value >= robot_radius_m");
+  checks.require(inscribed_cost >= 0.0 && inscribed_cost < 1.0, "inscribed_cost", inscribed_cost,
+                 "a value in [0, 1)");
+  checks.non_negative(cost_decay_per_m, "cost_decay_per_m");
 }
 
 Costmap::Costmap(const OccupancyGrid& grid, const CostmapOptions& options)

@@ -6,15 +6,9 @@
 #include <string>
 #include <vector>
 
+#include "core/options/option_checks.h"
+
 namespace vlpg {
-namespace {
-
-const LocalSearchOptions& validated(const LocalSearchOptions& options) {
-  options.validate();
-  return options;
-}
-
-}  // namespace
 
 void LocalSearchOptions::validate() const {
   window.validate();

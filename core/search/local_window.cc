@@ -1,19 +1,18 @@
 #include "core/search/local_window.h"
 
 #include <algorithm>
-#include <cmath>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "core/options/option_checks.h"
+
 namespace vlpg {
 
 void LocalWindowOptions::validate() const {
-  if (!std::isfinite(size_m) || size_m <= 0.0) {
-    throw std::invalid_argument("LocalWindowOptions.size_m = " + std::to_string(size_m) +
-                                " must be finite and > 0");
-  }
+  const OptionChecks checks("LocalWindowOptions");
+  checks.positive(size_m, "size_m");
 }
 
 OccupancyGrid extract_local_window(const OccupancyGrid& map, const Eigen::Vector2d& centre,

@@ -1,30 +1,18 @@
 #include "core/search/probability_map.h"
 
 #include <algorithm>
-#include <cmath>
-#include <stdexcept>
 #include <string>
 
+#include "core/options/option_checks.h"
+
 namespace vlpg {
-namespace {
-
-void require_probability(float value, const char* field, bool zero_allowed) {
-  const bool ok =
-      std::isfinite(value) && value <= 1.0f && (zero_allowed ? value >= 0.0f : value > 0.0f);
-  if (!ok) {
-    throw std::invalid_argument(std::string("ProbabilityMapOptions.") + field + " = " +
-                                std::to_string(value) + " must be in " +
-                                (zero_allowed ? "[0, 1]" : "(0, 1]"));
-  }
-}
-
-}  // namespace
 
 void ProbabilityMapOptions::validate() const {
-  require_probability(p_nl_occupied, "p_nl_occupied", true);
-  require_probability(p_nl_free, "p_nl_free", true);
-  require_probability(p_l_star, "p_l_star", false);
-  require_probability(miss_decay, "miss_decay", true);
+  const OptionChecks checks("ProbabilityMapOptions");
+  checks.probability(p_nl_occupied, "p_nl_occupied");
+  checks.probability(p_nl_free, "p_nl_free");
+  checks.require(p_l_star > 0.0f && p_l_star <= 1.0f, "p_l_star", p_l_star, "in (0, 1]");
+  checks.probability(miss_decay, "miss_decay");
 }
 
 ProbabilityMap::ProbabilityMap(const OccupancyGrid& window, const ProbabilityMapOptions& options)

@@ -2,30 +2,20 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
-#include <string>
+
+#include "core/options/option_checks.h"
 
 namespace vlpg {
-namespace {
-
-void require(bool ok, const char* field, double value, const char* range) {
-  if (!ok) {
-    throw std::invalid_argument(std::string("ViewpointCostOptions.") + field + " = " +
-                                std::to_string(value) + " must be " + range);
-  }
-}
-
-}  // namespace
 
 void ViewpointCostOptions::validate() const {
-  require(std::isfinite(w_d) && w_d >= 0.0, "w_d", w_d, "finite and >= 0");
-  require(std::isfinite(w_q) && w_q >= 0.0, "w_q", w_q, "finite and >= 0");
-  require(std::isfinite(w_obs) && w_obs >= 0.0, "w_obs", w_obs, "finite and >= 0");
-  require(quality_mode == QualityMode::kRayFan || quality_mode == QualityMode::kPaperFovSum,
-          "quality_mode", static_cast<double>(quality_mode), "kRayFan or kPaperFovSum");
-  require(fan_ray_count >= 2, "fan_ray_count", fan_ray_count, ">= 2");
-  require(std::isfinite(fan_step_cells) && fan_step_cells > 0.0, "fan_step_cells", fan_step_cells,
-          "finite and > 0");
+  const OptionChecks checks("ViewpointCostOptions");
+  checks.non_negative(w_d, "w_d");
+  checks.non_negative(w_q, "w_q");
+  checks.non_negative(w_obs, "w_obs");
+  checks.require(quality_mode == QualityMode::kRayFan || quality_mode == QualityMode::kPaperFovSum,
+                 "quality_mode", static_cast<double>(quality_mode), "kRayFan or kPaperFovSum");
+  checks.require(fan_ray_count >= 2, "fan_ray_count", fan_ray_count, ">= 2");
+  checks.positive(fan_step_cells, "fan_step_cells");
 }
 
 ViewpointCost::ViewpointCost(const OccupancyGrid& window, const FovOptions& fov,

@@ -2,26 +2,17 @@
 
 #include <Eigen/Core>
 #include <cmath>
-#include <stdexcept>
-#include <string>
 
 #include "core/geometry/angle.h"
+#include "core/options/option_checks.h"
 
 namespace vlpg {
 
 void ViewpointSamplerOptions::validate() const {
-  if (sample_count <= 0) {
-    throw std::invalid_argument(
-        "ViewpointSamplerOptions.sample_count = " + std::to_string(sample_count) + " must be > 0");
-  }
-  if (!std::isfinite(robot_radius_m) || robot_radius_m < 0.0) {
-    throw std::invalid_argument("ViewpointSamplerOptions.robot_radius_m = " +
-                                std::to_string(robot_radius_m) + " must be finite and >= 0");
-  }
-  if (!std::isfinite(heading_jitter_rad) || heading_jitter_rad < 0.0) {
-    throw std::invalid_argument("ViewpointSamplerOptions.heading_jitter_rad = " +
-                                std::to_string(heading_jitter_rad) + " must be finite and >= 0");
-  }
+  const OptionChecks checks("ViewpointSamplerOptions");
+  checks.require(sample_count > 0, "sample_count", sample_count, "> 0");
+  checks.non_negative(robot_radius_m, "robot_radius_m");
+  checks.non_negative(heading_jitter_rad, "heading_jitter_rad");
 }
 
 ViewpointSampler::ViewpointSampler(const ViewpointSamplerOptions& options)

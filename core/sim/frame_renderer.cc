@@ -7,17 +7,11 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/options/option_checks.h"
 #include "core/sim/category_palette.h"
 
 namespace vlpg {
 namespace {
-
-void require(bool ok, const char* field, double value, const char* range) {
-  if (!ok) {
-    throw std::invalid_argument(std::string("FrameStyle.") + field + " = " + std::to_string(value) +
-                                " must be " + range);
-  }
-}
 
 cv::Vec3b mix(const cv::Vec3b& a, const cv::Vec3b& b, double t) {
   cv::Vec3b out;
@@ -69,17 +63,16 @@ void outline_edges(cv::Mat& image, const cv::Mat1i& owner, const cv::Mat1f& dept
 }  // namespace
 
 void FrameStyle::validate() const {
-  require(std::isfinite(horizon_row_fraction) && horizon_row_fraction >= 0.0 &&
-              horizon_row_fraction <= 1.0,
-          "horizon_row_fraction", horizon_row_fraction, "in [0, 1]");
-  require(std::isfinite(shade_range_m) && shade_range_m > 0.0, "shade_range_m", shade_range_m,
-          "finite and > 0");
-  require(std::isfinite(edge_brightness) && edge_brightness > 0.0 && edge_brightness <= 1.0,
-          "edge_brightness", edge_brightness, "in (0, 1]");
-  require(std::isfinite(edge_depth_jump_m) && edge_depth_jump_m > 0.0, "edge_depth_jump_m",
-          edge_depth_jump_m, "finite and > 0");
-  require(std::isfinite(far_brightness) && far_brightness > 0.0 && far_brightness <= 1.0,
-          "far_brightness", far_brightness, "in (0, 1]");
+  const OptionChecks checks("FrameStyle");
+  checks.require(std::isfinite(horizon_row_fraction) && horizon_row_fraction >= 0.0 &&
+                     horizon_row_fraction <= 1.0,
+                 "horizon_row_fraction", horizon_row_fraction, "in [0, 1]");
+  checks.positive(shade_range_m, "shade_range_m");
+  checks.require(std::isfinite(edge_brightness) && edge_brightness > 0.0 && edge_brightness <= 1.0,
+                 "edge_brightness", edge_brightness, "in (0, 1]");
+  checks.positive(edge_depth_jump_m, "edge_depth_jump_m");
+  checks.require(std::isfinite(far_brightness) && far_brightness > 0.0 && far_brightness <= 1.0,
+                 "far_brightness", far_brightness, "in (0, 1]");
 }
 
 cv::Mat render_frame(const CameraView& view, std::span<const ColumnSpan> spans, const World& world,

@@ -1,9 +1,9 @@
 #include "core/sim/lattice_survey.h"
 
 #include <cmath>
-#include <stdexcept>
 
 #include "core/geometry/angle.h"
+#include "core/options/option_checks.h"
 
 namespace vlpg {
 namespace {
@@ -22,11 +22,10 @@ bool has_clearance(const OccupancyGrid& map, CellIndex c, int radius_cells) {
 }  // namespace
 
 void LatticeSurveyOptions::validate() const {
-  if (!(spacing_m > 0.0)) throw std::invalid_argument("LatticeSurveyOptions.spacing_m must be > 0");
-  if (headings < 1) throw std::invalid_argument("LatticeSurveyOptions.headings must be >= 1");
-  if (!(clearance_m >= 0.0)) {
-    throw std::invalid_argument("LatticeSurveyOptions.clearance_m must be >= 0");
-  }
+  const OptionChecks checks("LatticeSurveyOptions");
+  checks.require(spacing_m > 0.0, "spacing_m", spacing_m, "> 0");
+  checks.require(headings >= 1, "headings", headings, ">= 1");
+  checks.require(clearance_m >= 0.0, "clearance_m", clearance_m, ">= 0");
 }
 
 std::vector<Pose2> lattice_survey(const OccupancyGrid& map, const LatticeSurveyOptions& options) {

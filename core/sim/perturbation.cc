@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/geometry/angle.h"
+#include "core/options/option_checks.h"
 #include "core/sim/world_rasterizer.h"
 
 namespace vlpg {
@@ -80,18 +81,16 @@ double standard_normal(std::mt19937_64& engine) {
 }  // namespace
 
 void OccluderOptions::validate() const {
-  if (!(width_m > 0.0)) throw std::invalid_argument("OccluderOptions.width_m must be > 0");
-  if (!(depth_m > 0.0)) throw std::invalid_argument("OccluderOptions.depth_m must be > 0");
-  if (!(height_m > 0.0)) throw std::invalid_argument("OccluderOptions.height_m must be > 0");
+  const OptionChecks checks("OccluderOptions");
+  checks.require(width_m > 0.0, "width_m", width_m, "> 0");
+  checks.require(depth_m > 0.0, "depth_m", depth_m, "> 0");
+  checks.require(height_m > 0.0, "height_m", height_m, "> 0");
 }
 
 void LocalizationNoise::validate() const {
-  if (!(sigma_xy_m >= 0.0) || !std::isfinite(sigma_xy_m)) {
-    throw std::invalid_argument("LocalizationNoise.sigma_xy_m must be >= 0");
-  }
-  if (!(sigma_theta_rad >= 0.0) || !std::isfinite(sigma_theta_rad)) {
-    throw std::invalid_argument("LocalizationNoise.sigma_theta_rad must be >= 0");
-  }
+  const OptionChecks checks("LocalizationNoise");
+  checks.non_negative(sigma_xy_m, "sigma_xy_m");
+  checks.non_negative(sigma_theta_rad, "sigma_theta_rad");
 }
 
 World place_occluder(World world, const Pose2& viewpoint, const Eigen::Vector2d& target,

@@ -1,31 +1,21 @@
 #include "core/sim/simulated_robot.h"
 
-#include <stdexcept>
 #include <vector>
 
 #include "core/geometry/angle.h"
+#include "core/options/option_checks.h"
 #include "core/sim/frame_renderer.h"
 
 namespace vlpg {
 
 void SimulatedRobotOptions::validate() const {
+  const OptionChecks checks("SimulatedRobotOptions");
   limits.validate();
   robot.validate();
   camera.validate();
   detector.validate();
-  if (!estimate_offset.is_finite()) {
-    throw std::invalid_argument("SimulatedRobotOptions.estimate_offset must be finite");
-  }
+  if (!estimate_offset.is_finite()) checks.fail("estimate_offset", "must be finite");
 }
-
-namespace {
-
-const SimulatedRobotOptions& validated(const SimulatedRobotOptions& options) {
-  options.validate();
-  return options;
-}
-
-}  // namespace
 
 SimulatedRobot::SimulatedRobot(World world, const Pose2& start,
                                const SimulatedRobotOptions& options)

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "server/api/error_mapping.h"
+#include "server/api/pose_json.h"
 #include "server/api/serve_context.h"
 #include "server/http/api_error.h"
 #include "server/http/base64.h"
@@ -21,8 +22,6 @@ using nlohmann::json;
 
 constexpr std::int64_t kDefaultPageLimit = 100;
 constexpr std::int64_t kMaxPageLimit = 1000;
-
-json pose_json(const Pose2& p) { return {{"x", p.x}, {"y", p.y}, {"theta", p.theta}}; }
 
 json node_json(const Node& n) {
   return {{"id", n.id}, {"stamp", n.stamp_s}, {"pose", pose_json(n.pose)}};

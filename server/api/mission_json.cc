@@ -8,10 +8,6 @@
 
 namespace vlpg::server {
 
-nlohmann::json pose_json(const Pose2& pose) {
-  return {{"x", pose.x}, {"y", pose.y}, {"theta", pose.theta}};
-}
-
 nlohmann::json detection_json(const Detection& d) {
   return {{"u_min", d.u_min}, {"v_min", d.v_min}, {"u_max", d.u_max},
           {"v_max", d.v_max}, {"score", d.score}, {"label", d.label}};

@@ -9,12 +9,11 @@
 #include "core/perception/detection.h"
 #include "core/search/probability_map_snapshot.h"
 #include "db/mission_store.h"
+#include "server/api/pose_json.h"
 
 namespace vlpg::server {
 
-// The JSON shapes of missions on REST and the stream (README "API"). Poses are
-// {"x","y","theta"} (m, m, rad, map frame), like a ROS 2 PoseStamped without the header.
-nlohmann::json pose_json(const Pose2& pose);
+// The JSON shapes of missions on REST and the stream (README "API"); poses as pose_json.
 nlohmann::json detection_json(const Detection& detection);
 // {"kind":"probability","width","height","resolution","origin","p_l"}: p_l as base64 of
 // width * height bytes, round(p_l * 255), row-major from the lower-left cell.

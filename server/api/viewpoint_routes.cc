@@ -3,6 +3,8 @@
 #include <string>
 
 #include "server/api/error_mapping.h"
+#include "server/api/pose_json.h"
+#include "server/api/scored_node_json.h"
 #include "server/api/serve_context.h"
 #include "server/http/api_error.h"
 #include "server/http/json_body.h"
@@ -18,13 +20,6 @@ constexpr std::size_t kMaxObjectChars = 200;
 // every node's p(object) is near 0 and the top k are only the least bad matches.
 constexpr double kDefaultMinProbability = 0.5;
 
-json scored_json(const ScoredNode& n) {
-  return {{"id", n.id},
-          {"pose", {{"x", n.pose.x}, {"y", n.pose.y}, {"theta", n.pose.theta}}},
-          {"similarity", n.similarity},
-          {"probability", n.probability}};
-}
-
 json result_json(const std::string& object, int k, double min_probability,
                  const ViewpointQueryResult& r) {
   double max_probability = 0.0;
@@ -36,20 +31,18 @@ json result_json(const std::string& object, int k, double min_probability,
     for (const ScoredNode& m : c.members) best = std::max(best, m.probability);
     if (best < min_probability) continue;
     json members = json::array();
-    for (const ScoredNode& m : c.members) members.push_back(scored_json(m));
-    const json viewpoint = {
-        {"x", c.best.pose.x}, {"y", c.best.pose.y}, {"theta", c.best.pose.theta}};
+    for (const ScoredNode& m : c.members) members.push_back(scored_node_json(m));
     clusters.push_back({{"rank", rank++},
                         {"size", c.members.size()},
-                        {"best_viewpoint", viewpoint},
-                        {"best_node", scored_json(c.best)},
+                        {"best_viewpoint", pose_json(c.best.pose)},
+                        {"best_node", scored_node_json(c.best)},
                         {"confidence", c.confidence},
                         {"overlap_m2", c.overlap_m2},
                         {"members", members}});
   }
   json noise = json::array();
   for (const ScoredNode& n : r.noise) {
-    if (n.probability >= min_probability) noise.push_back(scored_json(n));
+    if (n.probability >= min_probability) noise.push_back(scored_node_json(n));
   }
   return {{"object", object},
           {"k", k},

@@ -10,8 +10,10 @@
 #include "core/graph/graph_error.h"
 #include "core/graph/viewpoint_query.h"
 #include "core/map/map_io.h"
+#include "core/perception/query_prompt.h"
 #include "db/db_error.h"
 #include "db/graph_store.h"
+#include "server/api/scored_node_json.h"
 #include "server/cli/cli_options.h"
 #include "server/cli/eval_command.h"
 #include "server/cli/explore_command.h"
@@ -87,25 +89,18 @@ int explore(const CliOptions& o, std::ostream& err) {
   return run_explore(o.world, o.db, options, err);
 }
 
-nlohmann::json to_json(const ScoredNode& n) {
-  return {{"id", n.id},
-          {"pose", {{"x", n.pose.x}, {"y", n.pose.y}, {"theta", n.pose.theta}}},
-          {"similarity", n.similarity},
-          {"probability", n.probability}};
-}
-
 nlohmann::json to_json(const std::string& object, const ViewpointQueryResult& r) {
   nlohmann::json clusters = nlohmann::json::array();
   for (const ViewpointCluster& c : r.clusters) {
     nlohmann::json members = nlohmann::json::array();
     for (const ScoredNode& m : c.members) members.push_back(m.id);
-    clusters.push_back({{"best_viewpoint", to_json(c.best)},
+    clusters.push_back({{"best_viewpoint", scored_node_json(c.best)},
                         {"confidence", c.confidence},
                         {"overlap_m2", c.overlap_m2},
                         {"members", members}});
   }
   nlohmann::json noise = nlohmann::json::array();
-  for (const ScoredNode& n : r.noise) noise.push_back(to_json(n));
+  for (const ScoredNode& n : r.noise) noise.push_back(scored_node_json(n));
   return {{"object", object}, {"clusters", clusters}, {"noise", noise}};
 }
 
@@ -131,10 +126,10 @@ void query(const CliOptions& o, Session& s, std::ostream& out) {
   q.fov = fov_options(o);
   q.dbscan = {o.cluster_eps, o.min_samples};
   ViewpointQuery viewpoint_query(s.world.map, q);
-  const std::vector<float> other = s.encoder->encode_text("A photo of something else");
+  const std::vector<float> other = s.encoder->encode_text(other_prompt());
   nlohmann::json results = nlohmann::json::array();
   for (const std::string& object : o.objects) {
-    const std::vector<float> prompt = s.encoder->encode_text("A photo of " + object);
+    const std::vector<float> prompt = s.encoder->encode_text(object_prompt(object));
     const ViewpointQueryResult r = viewpoint_query.run(s.graph, {s.encoder->id(), prompt, other});
     if (o.json) {
       results.push_back(to_json(object, r));

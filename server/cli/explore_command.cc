@@ -14,6 +14,7 @@
 
 #include "core/map/distance_field.h"
 #include "core/nav/exploration.h"
+#include "core/options/option_checks.h"
 #include "core/sim/sim_encoder.h"
 #include "db/graph_store.h"
 #include "server/service/pending_graph_writes.h"
@@ -113,19 +114,11 @@ Pose2 resolve_start(const OccupancyGrid& map, const std::optional<Pose2>& reques
 }
 
 void ExploreCommandOptions::validate() const {
-  if (start && !start->is_finite()) {
-    throw std::invalid_argument("ExploreCommandOptions.start must be finite");
-  }
-  if (!std::isfinite(novelty_eps) || novelty_eps <= 0.0 || novelty_eps > 1.0) {
-    throw std::invalid_argument("ExploreCommandOptions.novelty_eps must be in (0, 1], got " +
-                                std::to_string(novelty_eps));
-  }
-  if (batch_nodes < 1)
-    throw std::invalid_argument("ExploreCommandOptions.batch_nodes must be >= 1");
-  if (png_pixels_per_cell < 1) {
-    throw std::invalid_argument("ExploreCommandOptions.png_pixels_per_cell must be >= 1, got " +
-                                std::to_string(png_pixels_per_cell));
-  }
+  const OptionChecks checks("ExploreCommandOptions");
+  if (start && !start->is_finite()) checks.fail("start", "must be finite");
+  checks.require(novelty_eps > 0.0 && novelty_eps <= 1.0, "novelty_eps", novelty_eps, "in (0, 1]");
+  checks.require(batch_nodes >= 1, "batch_nodes", static_cast<double>(batch_nodes), ">= 1");
+  checks.require(png_pixels_per_cell >= 1, "png_pixels_per_cell", png_pixels_per_cell, ">= 1");
   exploration.validate();
 }
 

@@ -5,13 +5,10 @@
 #include <limits>
 
 #include "server/http/api_error.h"
+#include "server/json/strict_object.h"
 
 namespace vlpg::server::http {
 namespace {
-
-std::string join(const std::string& path, const std::string& key) {
-  return path.empty() ? key : path + "." + key;
-}
 
 [[noreturn]] void invalid_type(const std::string& path, const char* expected,
                                const nlohmann::json& got) {
@@ -41,12 +38,13 @@ nlohmann::json parse_object_body(const HttpRequest& request) {
 
 void expect_object(const nlohmann::json& object, const std::string& path,
                    std::initializer_list<const char*> allowed) {
-  if (!object.is_object()) invalid_type(path, "an object", object);
-  for (const auto& [key, value] : object.items()) {
-    bool known = false;
-    for (const char* a : allowed) known = known || key == a;
-    if (!known)
-      throw ApiError(400, "unknown_field", "unknown field '" + key + "'", join(path, key));
+  try {
+    StrictObject(object, path).allow_only(allowed);
+  } catch (const JsonFieldError& e) {
+    if (e.fault() == JsonFault::kUnknownKey) {
+      throw ApiError(400, "unknown_field", "unknown field '" + e.key() + "'", e.path());
+    }
+    invalid_type(path, "an object", object);
   }
 }
 
@@ -54,7 +52,8 @@ const nlohmann::json& required(const nlohmann::json& object, const char* key,
                                const std::string& path) {
   const auto it = object.find(key);
   if (it == object.end() || it->is_null()) {
-    throw ApiError(400, "missing_field", std::string("'") + key + "' is required", join(path, key));
+    throw ApiError(400, "missing_field", std::string("'") + key + "' is required",
+                   json_member_path(path, key));
   }
   return *it;
 }
@@ -96,9 +95,9 @@ std::string string_value(const nlohmann::json& value, const std::string& path) {
 
 Pose2 pose_value(const nlohmann::json& value, const std::string& path) {
   expect_object(value, path, {"x", "y", "theta"});
-  return {finite_number(required(value, "x", path), join(path, "x")),
-          finite_number(required(value, "y", path), join(path, "y")),
-          finite_number(required(value, "theta", path), join(path, "theta"))};
+  return {finite_number(required(value, "x", path), json_member_path(path, "x")),
+          finite_number(required(value, "y", path), json_member_path(path, "y")),
+          finite_number(required(value, "theta", path), json_member_path(path, "theta"))};
 }
 
 std::vector<float> embedding_value(const nlohmann::json& value, const std::string& path, int dim) {

@@ -6,6 +6,8 @@
 
 #include "core/graph/graph_error.h"
 #include "core/perception/clip/clip_encoder.h"
+#include "core/perception/query_prompt.h"
+#include "server/api/pose_json.h"
 #include "server/cli/explore_command.h"
 #include "server/world/world_json.h"
 
@@ -23,8 +25,6 @@ std::string site_name(const std::filesystem::path& world_dir) {
   if (p.filename().empty()) p = p.parent_path();
   return p.filename().string();
 }
-
-nlohmann::json pose_json(const Pose2& p) { return {{"x", p.x}, {"y", p.y}, {"theta", p.theta}}; }
 
 std::shared_ptr<const Encoder> make_encoder(const ServeOptions& options, const World& world) {
   if (options.encoder == "clip") {
@@ -46,7 +46,7 @@ GraphService::GraphService(const ServeOptions& options, std::shared_ptr<http::St
       encoder_(make_encoder(options, world_)),
       embeds_images_(options.encoder == "clip"),
       encoder_id_(encoder_->id()),
-      other_prompt_(encoder_->encode_text("A photo of something else")),
+      other_prompt_(encoder_->encode_text(other_prompt())),
       site_name_(site_name(options.world)) {
   query_options_.top_k = options.top_k;
   query_options_.fov.max_range_m = options.fov_range_m;
@@ -264,7 +264,7 @@ bool GraphService::retire_node(NodeId id) {
 }
 
 ViewpointQueryResult GraphService::query(const std::string& object, int k) const {
-  const std::vector<float> prompt = encoder_->encode_text("A photo of " + object);
+  const std::vector<float> prompt = encoder_->encode_text(object_prompt(object));
   ViewpointQueryOptions options = query_options_;
   options.top_k = k;
   const std::shared_lock lock(graph_mutex_);

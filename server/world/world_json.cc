@@ -1,75 +1,52 @@
 #include "server/world/world_json.h"
 
-#include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "core/map/map_io.h"
+#include "server/json/strict_object.h"
 
 namespace vlpg::server {
 namespace {
 
 using nlohmann::json;
 
-class Reader {
- public:
-  explicit Reader(std::filesystem::path file) : file_(std::move(file)) {}
-
-  [[noreturn]] void fail(const std::string& field, const std::string& message) const {
-    throw WorldFileError(file_, field, message);
-  }
-  const json& member(const json& object, const std::string& key, const std::string& at) const {
-    if (!object.is_object() || !object.contains(key)) fail(at + key, "is missing");
-    return object.at(key);
-  }
-  double number(const json& object, const std::string& key, const std::string& at) const {
-    const json& v = member(object, key, at);
-    if (!v.is_number() || !std::isfinite(v.get<double>()))
-      fail(at + key, "must be a finite number");
-    return v.get<double>();
-  }
-  std::string string(const json& object, const std::string& key, const std::string& at) const {
-    const json& v = member(object, key, at);
-    if (!v.is_string() || v.get<std::string>().empty())
-      fail(at + key, "must be a non-empty string");
-    return v.get<std::string>();
-  }
-
-  WorldObject object(const json& o, const std::string& at) const {
-    WorldObject w;
-    w.name = string(o, "name", at);
-    w.category = string(o, "category", at);
-    if (o.contains("aliases")) {
-      const json& aliases = o.at("aliases");
-      if (!aliases.is_array()) fail(at + "aliases", "must be an array of strings");
-      for (const json& a : aliases) {
-        if (!a.is_string()) fail(at + "aliases", "must be an array of strings");
-        w.aliases.push_back(a.get<std::string>());
-      }
+// One object of objects.json. Keys beyond these are kept for other tools (the shipped AWS house
+// names each object's "model"), so they are not rejected.
+WorldObject read_object(const json& o, const std::string& path, const std::filesystem::path& file) {
+  StrictObject object(o, path);
+  WorldObject w;
+  w.name = object.non_empty_string("name");
+  w.category = object.non_empty_string("category");
+  if (const json* aliases = object.optional("aliases")) {
+    if (!aliases->is_array()) {
+      throw JsonFieldError(JsonFault::kWrongType, object.path_of("aliases"), "aliases",
+                           "an array of strings", aliases->type_name());
     }
-    w.structural = o.value("structural", false);
-    const json& pose = member(o, "pose", at);
-    w.pose = {number(pose, "x", at + "pose."), number(pose, "y", at + "pose."),
-              number(pose, "yaw", at + "pose.")};
-    const json& footprint = member(o, "footprint", at);
-    if (!footprint.is_array() || footprint.size() < 3) {
-      fail(at + "footprint", "must be an array of at least 3 [x, y] corners");
+    for (std::size_t i = 0; i < aliases->size(); ++i) {
+      w.aliases.push_back(string_at((*aliases)[i], object.path_of("aliases")));
     }
-    for (const json& p : footprint) {
-      if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number()) {
-        fail(at + "footprint", "corners must be [x, y] number pairs");
-      }
-      w.footprint.emplace_back(p[0].get<double>(), p[1].get<double>());
-    }
-    w.z_min = number(o, "z_min", at);
-    w.z_max = number(o, "z_max", at);
-    if (w.z_max < w.z_min) fail(at + "z_max", "is below z_min");
-    return w;
   }
-
- private:
-  std::filesystem::path file_;
-};
+  w.structural = o.value("structural", false);
+  StrictObject pose(object.required("pose"), object.path_of("pose"));
+  w.pose = {pose.number("x"), pose.number("y"), pose.number("yaw")};
+  const json& footprint = object.required("footprint");
+  if (!footprint.is_array() || footprint.size() < 3) {
+    throw JsonFieldError(JsonFault::kWrongType, object.path_of("footprint"), "footprint",
+                         "an array of at least 3 [x, y] corners", footprint.type_name());
+  }
+  for (const json& p : footprint) {
+    if (!p.is_array() || p.size() != 2 || !p[0].is_number() || !p[1].is_number()) {
+      throw JsonFieldError(JsonFault::kWrongType, object.path_of("footprint"), "footprint",
+                           "an array of [x, y] number pairs", p.type_name());
+    }
+    w.footprint.emplace_back(p[0].get<double>(), p[1].get<double>());
+  }
+  w.z_min = object.number("z_min");
+  w.z_max = object.number("z_max");
+  if (w.z_max < w.z_min) throw WorldFileError(file, object.path_of("z_max"), "is below z_min");
+  return w;
+}
 
 }  // namespace
 
@@ -79,23 +56,37 @@ WorldFileError::WorldFileError(std::filesystem::path file, std::string field,
       file_(std::move(file)),
       field_(std::move(field)) {}
 
-std::vector<WorldObject> load_world_objects(const std::filesystem::path& path) {
-  const Reader reader(path);
+WorldFileError::WorldFileError(std::filesystem::path file, const JsonFieldError& error)
+    : WorldFileError(std::move(file), error.path().empty() ? "(file)" : error.path(),
+                     error.description()) {}
+
+json parse_world_file(const std::filesystem::path& path) {
   std::ifstream in(path);
-  if (!in) reader.fail("(file)", "cannot be opened");
-  json doc;
+  if (!in) throw WorldFileError(path, "(file)", "cannot be opened");
   try {
-    doc = json::parse(in);
+    return json::parse(in);
   } catch (const json::parse_error& e) {
-    reader.fail("(file)", std::string("is not valid JSON: ") + e.what());
+    throw WorldFileError(path, "(file)", std::string("is not valid JSON: ") + e.what());
   }
-  const json& objects = reader.member(doc, "objects", "");
-  if (!objects.is_array()) reader.fail("objects", "must be an array");
-  std::vector<WorldObject> out;
-  for (std::size_t i = 0; i < objects.size(); ++i) {
-    out.push_back(reader.object(objects[i], "objects[" + std::to_string(i) + "]."));
+}
+
+std::vector<WorldObject> load_world_objects(const std::filesystem::path& path) {
+  const json doc = parse_world_file(path);
+  try {
+    StrictObject top(doc, "");
+    const json& objects = top.required("objects");
+    if (!objects.is_array()) {
+      throw JsonFieldError(JsonFault::kWrongType, "objects", "objects", "an array",
+                           objects.type_name());
+    }
+    std::vector<WorldObject> out;
+    for (std::size_t i = 0; i < objects.size(); ++i) {
+      out.push_back(read_object(objects[i], json_element_path("objects", i), path));
+    }
+    return out;
+  } catch (const JsonFieldError& e) {
+    throw WorldFileError(path, e);
   }
-  return out;
 }
 
 World load_world(const std::filesystem::path& folder) {

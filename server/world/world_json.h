@@ -2,12 +2,14 @@
 #define VLPG_SERVER_WORLD_WORLD_JSON_H_
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "core/map/occupancy_grid.h"
 #include "core/sim/world.h"
+#include "server/json/strict_object.h"
 
 namespace vlpg::server {
 
@@ -15,6 +17,8 @@ namespace vlpg::server {
 class WorldFileError : public std::runtime_error {
  public:
   WorldFileError(std::filesystem::path file, std::string field, const std::string& message);
+  // The field 'error' names in 'file'; the document itself is "(file)".
+  WorldFileError(std::filesystem::path file, const JsonFieldError& error);
   const std::filesystem::path& file() const { return file_; }
   const std::string& field() const { return field_; }
 
@@ -22,6 +26,9 @@ class WorldFileError : public std::runtime_error {
   std::filesystem::path file_;
   std::string field_;
 };
+
+// The JSON document in 'path'; throws WorldFileError ("(file)") when unreadable or not JSON.
+nlohmann::json parse_world_file(const std::filesystem::path& path);
 
 // Reads 'path' (objects.json: {"objects": [{name, category, aliases, structural, pose {x, y,
 // yaw}, footprint [[x, y] ...], z_min, z_max}]}); throws WorldFileError.

@@ -5,27 +5,11 @@
 #include <stdexcept>
 #include <utility>
 
+#include "core/options/option_checks.h"
 #include "core/perception/clip/clip_preprocess.h"
 
 namespace vlpg {
 namespace {
-
-const ClipDetectorOptions& validated(const ClipDetectorOptions& options) {
-  if (!(options.relative_threshold > 0.0 && options.relative_threshold < 1.0)) {
-    throw std::invalid_argument("ClipDetectorOptions::relative_threshold is " +
-                                std::to_string(options.relative_threshold) + ", must be in (0, 1)");
-  }
-  if (!(options.min_peak_similarity >= -1.0 && options.min_peak_similarity <= 1.0)) {
-    throw std::invalid_argument("ClipDetectorOptions::min_peak_similarity is " +
-                                std::to_string(options.min_peak_similarity) +
-                                ", must be in [-1, 1]");
-  }
-  if (options.prompt.find("{}") == std::string::npos) {
-    throw std::invalid_argument("ClipDetectorOptions::prompt \"" + options.prompt +
-                                "\" has no {} for the phrase");
-  }
-  return options;
-}
 
 // The whole 'frame' resized to 'resolution' square, RGB, CLIP-normalised.
 ClipImage frame_image(const cv::Mat& frame, int resolution) {
@@ -54,6 +38,17 @@ ClipImage frame_image(const cv::Mat& frame, int resolution) {
 }
 
 }  // namespace
+
+void ClipDetectorOptions::validate() const {
+  const OptionChecks checks("ClipDetectorOptions");
+  checks.require(relative_threshold > 0.0 && relative_threshold < 1.0, "relative_threshold",
+                 relative_threshold, "in (0, 1)");
+  checks.require(min_peak_similarity >= -1.0 && min_peak_similarity <= 1.0, "min_peak_similarity",
+                 min_peak_similarity, "in [-1, 1]");
+  if (prompt.find("{}") == std::string::npos) {
+    checks.fail("prompt", "\"" + prompt + "\" has no {} for the phrase");
+  }
+}
 
 ClipDetector::ClipDetector(std::shared_ptr<const ClipEncoder> encoder, ClipDetectorOptions options)
     : encoder_(std::move(encoder)), options_(validated(options)) {

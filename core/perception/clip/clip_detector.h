@@ -21,6 +21,9 @@ struct ClipDetectorOptions {
   // No detection when the best cell's cosine similarity to the text is below this. In [-1, 1];
   // the default -1 always returns the best region.
   double min_peak_similarity = -1.0;
+
+  // Throws std::invalid_argument naming the first field out of its range.
+  void validate() const;
 };
 
 // A forward-only open-vocabulary detector (MaskCLIP, Zhou et al. 2022): CLIP's dense features

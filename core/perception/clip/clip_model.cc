@@ -1,25 +1,17 @@
 #include "core/perception/clip/clip_model.h"
 
-#include <cmath>
 #include <stdexcept>
 #include <string>
 
+#include "core/options/option_checks.h"
+
 namespace vlpg {
-namespace {
 
-const ClipModelOptions& validated(const ClipModelOptions& options) {
-  if (options.num_threads < 1) {
-    throw std::invalid_argument("ClipModelOptions::num_threads is " +
-                                std::to_string(options.num_threads) + ", must be >= 1");
-  }
-  if (options.text_heads < 0) {
-    throw std::invalid_argument("ClipModelOptions::text_heads is " +
-                                std::to_string(options.text_heads) + ", must be >= 0");
-  }
-  return options;
+void ClipModelOptions::validate() const {
+  const OptionChecks checks("ClipModelOptions");
+  checks.require(num_threads >= 1, "num_threads", num_threads, ">= 1");
+  checks.require(text_heads >= 0, "text_heads", text_heads, ">= 0");
 }
-
-}  // namespace
 
 ClipModel::ClipModel(const TensorMap& weights, const ClipModelOptions& options)
     : options_(validated(options)),

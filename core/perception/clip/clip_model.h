@@ -18,6 +18,9 @@ namespace vlpg {
 struct ClipModelOptions {
   int num_threads = 1;  // Threads per forward pass (GEMM columns and attention heads); >= 1.
   int text_heads = 0;   // Text attention heads; 0 infers transformer_width / 64 as build_model.
+
+  // Throws std::invalid_argument naming the first field out of its range.
+  void validate() const;
 };
 
 // CLIP's forward pass (openai/CLIP model.py semantics, float32): a ViT or modified-ResNet image

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/options/option_checks.h"
+
 namespace vlpg {
 namespace {
 
@@ -34,10 +36,8 @@ AxisWalk start_axis(double position, double direction, int cell) {
 }  // namespace
 
 void BboxDepthOptions::validate() const {
-  if (!std::isfinite(max_range_m) || max_range_m <= 0.0) {
-    throw std::invalid_argument("BboxDepthOptions.max_range_m = " + std::to_string(max_range_m) +
-                                " must be finite and > 0");
-  }
+  const OptionChecks checks("BboxDepthOptions");
+  checks.positive(max_range_m, "max_range_m");
 }
 
 std::optional<double> raycast_range(const OccupancyGrid& grid, const Eigen::Vector2d& origin,

@@ -5,17 +5,11 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/options/option_checks.h"
 #include "core/planning/centering/image_jacobian.h"
 
 namespace vlpg {
 namespace {
-
-void require(bool ok, const std::string& field, double value, const std::string& range) {
-  if (!ok) {
-    throw std::invalid_argument("ObjectCenteringOptions." + field + " = " + std::to_string(value) +
-                                " must be " + range);
-  }
-}
 
 bool same_samples(const Trajectory& a, const Trajectory& b) {
   return std::equal(a.begin(), a.end(), b.begin(), b.end(),
@@ -28,11 +22,11 @@ bool same_samples(const Trajectory& a, const Trajectory& b) {
 }  // namespace
 
 void ObjectCenteringOptions::validate() const {
-  require(std::isfinite(w_orient) && w_orient >= 0.0, "w_orient", w_orient, "finite and >= 0");
-  require(std::isfinite(w_zoom) && w_zoom >= 0.0, "w_zoom", w_zoom, "finite and >= 0");
-  require(std::isfinite(d_thresh_m) && d_thresh_m >= 0.0, "d_thresh_m", d_thresh_m,
-          "finite and >= 0");
-  require(std::isfinite(d_max_m) && d_max_m > 0.0, "d_max_m", d_max_m, "finite and > 0");
+  const OptionChecks checks("ObjectCenteringOptions");
+  checks.non_negative(w_orient, "w_orient");
+  checks.non_negative(w_zoom, "w_zoom");
+  checks.non_negative(d_thresh_m, "d_thresh_m");
+  checks.positive(d_max_m, "d_max_m");
 }
 
 ObjectCenteringTerm::ObjectCenteringTerm(ObjectCenteringOptions options, CameraModel camera)

@@ -1,8 +1,9 @@
 #include "core/planning/local/rollout_options.h"
 
 #include <cmath>
-#include <stdexcept>
 #include <string>
+
+#include "core/options/option_checks.h"
 
 namespace vlpg {
 namespace {
@@ -17,21 +18,14 @@ std::size_t RolloutOptions::steps() const {
 }
 
 void RolloutOptions::validate() const {
-  if (!std::isfinite(dt_s) || dt_s <= 0.0) {
-    throw std::invalid_argument("RolloutOptions.dt_s must be positive and finite, got " +
-                                std::to_string(dt_s));
-  }
+  const OptionChecks checks("RolloutOptions");
+  checks.positive(dt_s, "dt_s");
   const double periods = horizon_s / dt_s;
-  if (!std::isfinite(horizon_s) || horizon_s < dt_s ||
-      std::abs(periods - std::round(periods)) > kWholePeriodSlack) {
-    throw std::invalid_argument(
-        "RolloutOptions.horizon_s must be a positive whole number of periods dt_s, got " +
-        std::to_string(horizon_s));
-  }
-  if (segments < 1 || static_cast<std::size_t>(segments) > steps()) {
-    throw std::invalid_argument("RolloutOptions.segments must be in [1, " +
-                                std::to_string(steps()) + "], got " + std::to_string(segments));
-  }
+  checks.require(std::isfinite(horizon_s) && horizon_s >= dt_s &&
+                     std::abs(periods - std::round(periods)) <= kWholePeriodSlack,
+                 "horizon_s", horizon_s, "a positive whole number of periods dt_s");
+  checks.require(segments >= 1 && static_cast<std::size_t>(segments) <= steps(), "segments",
+                 segments, "in [1, " + std::to_string(steps()) + "]");
 }
 
 }  // namespace vlpg

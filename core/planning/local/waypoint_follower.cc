@@ -3,17 +3,10 @@
 #include <cmath>
 
 #include "core/geometry/angle.h"
+#include "core/options/option_checks.h"
 #include "core/planning/local/local_planner_error.h"
 
 namespace vlpg {
-namespace {
-
-const WaypointFollowerOptions& validated(const WaypointFollowerOptions& options) {
-  options.validate();
-  return options;
-}
-
-}  // namespace
 
 WaypointFollower::WaypointFollower(std::vector<Pose2> waypoints,
                                    const WaypointFollowerOptions& options)

@@ -16,8 +16,7 @@ namespace vlpg::server {
 namespace {
 
 const std::filesystem::path kWorld =
-    std::filesystem::path(__FILE__).parent_path().parent_path().parent_path() /
-    "server/worlds/two_bedroom_house";
+    std::filesystem::path(VLPG_SOURCE_DIR) / "server/worlds/two_bedroom_house";
 
 std::filesystem::path scratch(const std::string& name) {
   const std::filesystem::path dir = std::filesystem::temp_directory_path() /

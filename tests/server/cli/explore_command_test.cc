@@ -13,8 +13,7 @@ namespace vlpg::server {
 namespace {
 
 const std::filesystem::path kDefaultWorld =
-    std::filesystem::path(__FILE__).parent_path().parent_path().parent_path() /
-    "server/worlds/two_bedroom_house";
+    std::filesystem::path(VLPG_SOURCE_DIR) / "server/worlds/two_bedroom_house";
 
 TEST(ExploreCommandTest, ExploresTheDefaultWorldIntoTheStore) {
   vlpg::testing::TempDir dir;

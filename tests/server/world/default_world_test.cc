@@ -28,8 +28,7 @@ namespace vlpg::server {
 namespace {
 
 const std::filesystem::path kFolder =
-    std::filesystem::path(__FILE__).parent_path().parent_path().parent_path() /
-    "server/worlds/two_bedroom_house";
+    std::filesystem::path(VLPG_SOURCE_DIR) / "server/worlds/two_bedroom_house";
 constexpr double kRobotRadius = 0.2;  // Metres, the clearance every room must be reached with.
 // The evaluation's start pose: in the hallway, facing east, beside the Buddha statue (the paper's
 // frontier baseline found the statue because it stood near the start).

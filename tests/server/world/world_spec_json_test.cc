@@ -9,8 +9,7 @@
 namespace vlpg::server {
 namespace {
 
-const std::filesystem::path kRepo =
-    std::filesystem::path(__FILE__).parent_path().parent_path().parent_path();
+const std::filesystem::path kRepo = std::filesystem::path(VLPG_SOURCE_DIR);
 
 class WorldSpecJsonTest : public ::testing::Test {
  protected:

@@ -1,0 +1,20 @@
+#ifndef VLPG_SERVER_CLI_EVAL_REPORT_MARKDOWN_H_
+#define VLPG_SERVER_CLI_EVAL_REPORT_MARKDOWN_H_
+
+#include <string>
+#include <vector>
+
+#include "core/eval/episode_record.h"
+
+namespace vlpg::server {
+
+// report.md of an evaluation: a header with worlds, methods, objects, perturbations, seeds,
+// episode count and the 'commands' that produced it, then the summary, paper Tables I and II,
+// the per-perturbation SAE table and the 'grid_figures' (paths relative to report.md).
+std::string eval_report_markdown(const std::vector<EpisodeRecord>& records,
+                                 const std::vector<std::string>& commands,
+                                 const std::vector<std::string>& grid_figures);
+
+}  // namespace vlpg::server
+
+#endif  // VLPG_SERVER_CLI_EVAL_REPORT_MARKDOWN_H_
