@@ -14,6 +14,8 @@ services:
       VLPG_BIND: 0.0.0.0
       VLPG_TOKEN: ${VLPG_TOKEN:-}
       VLPG_ROBOT: remote
+      # The robot container reaches the service by this name; other Host names get 403.
+      VLPG_ALLOWED_HOSTS: vlpg-nav
     ports:
       - "127.0.0.1:8080:8080"
     volumes:

@@ -13,6 +13,8 @@
 #include <string_view>
 #include <vector>
 
+#include "core/map/map_limits.h"
+
 namespace vlpg {
 namespace {
 
@@ -234,6 +236,12 @@ PgmImage read_pgm(const fs::path& file) {
                          std::to_string(image.maxval) + " unsupported (8-bit only)");
   }
   const auto n = static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height);
+  if (n > bytes.size()) {  // Every pixel takes a byte or more: refuse before allocating them.
+    throw MapIoError(file, "image",
+                     "PGM declares " + std::to_string(image.width) + " x " +
+                         std::to_string(image.height) + " pixels, the file holds " +
+                         std::to_string(bytes.size()) + " bytes");
+  }
   image.pixels.resize(n);
   if (binary) {
     // Exactly one whitespace byte separates the header from the raster.
@@ -331,6 +339,12 @@ OccupancyGrid load_map_server_yaml(const std::filesystem::path& yaml_path) {
   const MapParameters p =
       parse_parameters(parse_flat_yaml(read_file(yaml_path, ""), yaml_path), yaml_path);
   const PgmImage image = read_pgm(p.image);
+  if (const auto v = check_map_limits(image.width, image.height, p.resolution, p.origin)) {
+    // The YAML's keys: origin is one list, the size is the image's.
+    const bool size = v->field == "width" || v->field == "height";
+    throw MapIoError(size ? p.image : yaml_path,
+                     size ? "image" : v->field.substr(0, v->field.find('.')), v->message);
+  }
   return OccupancyGrid(image.width, image.height, p.resolution, p.origin, cells_of_image(image, p));
 }
 

@@ -30,7 +30,8 @@ class MapIoError : public std::runtime_error {
 // folder unless absolute. A pixel v (of maxval m) has occupancy p = (m - v) / m, or v / m when
 // negate; p > occupied_thresh gives 100, p < free_thresh gives 0, otherwise -1 (trinary) or the
 // rounded 100 * (p - free_thresh) / (occupied_thresh - free_thresh) (scale). Raw mode stores v
-// (after negate) as is: 0..100, or 255 for unknown. PGM row 0 is the top of the map.
+// (after negate) as is: 0..100, or 255 for unknown. PGM row 0 is the top of the map. The size,
+// resolution and origin must be within MapLimits (core/map/map_limits.h).
 // Throws MapIoError naming the file, the field and the offending value.
 OccupancyGrid load_map_server_yaml(const std::filesystem::path& yaml_path);
 

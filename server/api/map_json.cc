@@ -1,9 +1,11 @@
 #include "server/api/map_json.h"
 
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "core/map/map_limits.h"
 #include "server/http/api_error.h"
 #include "server/http/base64.h"
 #include "server/http/json_body.h"
@@ -15,7 +17,7 @@ using http::ApiError;
 using nlohmann::json;
 
 constexpr char kEncoding[] = "base64-int8";
-constexpr int kMaxSide = 20000;  // Cells per side a PUT map may have.
+constexpr std::int64_t kMaxInt = std::numeric_limits<int>::max();
 
 }  // namespace
 
@@ -35,14 +37,17 @@ OccupancyGrid parse_map(const json& body, const std::string& path) {
     return path.empty() ? std::string(key) : path + "." + key;
   };
   http::expect_object(body, path, {"width", "height", "resolution", "origin", "encoding", "data"});
-  const int width = static_cast<int>(
-      http::integer(http::required(body, "width", path), at("width"), 1, kMaxSide));
+  // The ranges are MapLimits' (one set for every way a map arrives), checked below.
+  const int width =
+      static_cast<int>(http::integer(http::required(body, "width", path), at("width"), 1, kMaxInt));
   const int height = static_cast<int>(
-      http::integer(http::required(body, "height", path), at("height"), 1, kMaxSide));
+      http::integer(http::required(body, "height", path), at("height"), 1, kMaxInt));
   const double resolution =
       http::finite_number(http::required(body, "resolution", path), at("resolution"));
-  if (resolution <= 0.0) throw ApiError(422, "invalid_value", "must be > 0", at("resolution"));
   const Pose2 origin = http::pose_value(http::required(body, "origin", path), at("origin"));
+  if (const auto violation = check_map_limits(width, height, resolution, origin)) {
+    throw ApiError(422, "invalid_map", violation->message, at(violation->field.c_str()));
+  }
   if (const json* e = http::optional(body, "encoding");
       e && http::string_value(*e, at("encoding")) != kEncoding) {
     throw ApiError(422, "invalid_value", std::string("the only encoding is ") + kEncoding,

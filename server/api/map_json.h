@@ -12,7 +12,8 @@ namespace vlpg::server {
 //  "data": base64 of the cells, row 0 at the bottom, as nav_msgs/OccupancyGrid}.
 nlohmann::json map_json(const OccupancyGrid& grid);
 
-// The inverse, strictly: throws http::ApiError naming the field ('path' + key) at fault.
+// The inverse, strictly: throws http::ApiError naming the field ('path' + key) at fault; 422
+// invalid_map for a geometry outside MapLimits (the message names the accepted range).
 OccupancyGrid parse_map(const nlohmann::json& body, const std::string& path = "");
 
 }  // namespace vlpg::server

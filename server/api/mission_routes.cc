@@ -19,7 +19,7 @@ namespace {
 using http::ApiError;
 using nlohmann::json;
 
-constexpr std::size_t kMaxTextChars = 500;
+constexpr std::size_t kMaxTextBytes = 500;
 constexpr int kMaxPage = 1000;
 constexpr int kPngPixelsPerCell = 4;
 
@@ -41,9 +41,10 @@ http::HttpResponse submit(MissionService& missions, const http::RouteRequest& r)
   const json body = http::parse_object_body(r.http);
   http::expect_object(body, "", {"text"});
   const std::string text = http::string_value(http::required(body, "text", ""), "text");
-  if (text.size() > kMaxTextChars) {
+  if (text.size() > kMaxTextBytes) {
     throw ApiError(422, "invalid_value",
-                   "text must be at most " + std::to_string(kMaxTextChars) + " characters", "text");
+                   "text must be at most " + std::to_string(kMaxTextBytes) + " bytes of UTF-8",
+                   "text");
   }
   try {
     const MissionTicket ticket = missions.submit(text);

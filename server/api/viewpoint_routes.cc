@@ -13,7 +13,7 @@ namespace {
 using http::ApiError;
 using nlohmann::json;
 
-constexpr std::size_t kMaxObjectChars = 200;
+constexpr std::size_t kMaxObjectBytes = 200;
 // Clusters whose best member scores below this are left out by default: with an unknown word
 // every node's p(object) is near 0 and the top k are only the least bad matches.
 constexpr double kDefaultMinProbability = 0.5;
@@ -68,9 +68,9 @@ http::HttpResponse viewpoints(ServeContext& context, const http::RouteRequest& r
   object = first == std::string::npos
                ? ""
                : object.substr(first, object.find_last_not_of(" \t\r\n") - first + 1);
-  if (object.empty() || object.size() > kMaxObjectChars) {
+  if (object.empty() || object.size() > kMaxObjectBytes) {
     throw ApiError(422, "invalid_value",
-                   "object must be 1.." + std::to_string(kMaxObjectChars) + " characters",
+                   "object must be 1.." + std::to_string(kMaxObjectBytes) + " bytes of UTF-8",
                    "object");
   }
   const json* k_json = http::optional(body, "k");

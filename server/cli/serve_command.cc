@@ -28,6 +28,8 @@ http::HttpServerOptions server_options(const ServeOptions& o) {
   s.read_timeout = std::chrono::milliseconds(static_cast<long>(o.read_timeout_s * 1000.0));
   s.ws_read_message_max_bytes = o.ws_message_max_bytes;
   s.ws_idle_timeout = std::chrono::seconds(static_cast<long>(std::max(1.0, o.ws_idle_timeout_s)));
+  s.allowed_hosts = o.allowed_hosts;
+  s.allowed_origins = o.allowed_origins;
   return s;
 }
 

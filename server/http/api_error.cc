@@ -9,6 +9,7 @@ ApiError::ApiError(unsigned status, std::string code, const std::string& message
     : std::runtime_error(message),
       status_(status),
       code_(std::move(code)),
+      message_(message),
       field_(std::move(field)) {}
 
 HttpResponse error_response(unsigned status, const std::string& code, const std::string& message,
@@ -19,7 +20,7 @@ HttpResponse error_response(unsigned status, const std::string& code, const std:
 }
 
 HttpResponse error_response(const ApiError& e) {
-  return error_response(e.status(), e.code(), e.what(), e.field());
+  return error_response(e.status(), e.code(), e.message(), e.field());
 }
 
 }  // namespace vlpg::server::http

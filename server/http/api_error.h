@@ -9,7 +9,7 @@
 namespace vlpg::server::http {
 
 // An expected request failure that becomes the response
-// {"error": {"code": 'code', "message": what(), "field": 'field'}} with HTTP 'status'.
+// {"error": {"code": 'code', "message": message(), "field": 'field'}} with HTTP 'status'.
 // Handlers throw it synchronously; the router turns it into a response, so it never
 // leaves the request's dispatch.
 class ApiError : public std::runtime_error {
@@ -18,15 +18,19 @@ class ApiError : public std::runtime_error {
 
   unsigned status() const { return status_; }
   const std::string& code() const { return code_; }
+  // The whole message: what() is a C string and stops at a NUL byte an echoed input may hold.
+  const std::string& message() const { return message_; }
   const std::string& field() const { return field_; }
 
  private:
   unsigned status_;
   std::string code_;
+  std::string message_;
   std::string field_;
 };
 
 // The error response for 'status', 'code', 'message' and 'field' ("field" omitted when empty).
+// Safe for any bytes: invalid UTF-8 (an echoed path or query) becomes U+FFFD, never an exception.
 HttpResponse error_response(unsigned status, const std::string& code, const std::string& message,
                             const std::string& field = "");
 HttpResponse error_response(const ApiError& e);

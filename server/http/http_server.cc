@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "server/http/listener.h"
+#include "server/http/origin_policy.h"
 
 namespace vlpg::server::http {
 
@@ -32,6 +33,16 @@ void HttpServerOptions::validate() const {
   }
   if (ws_idle_timeout.count() <= 0) throw std::invalid_argument("ws_idle_timeout must be > 0");
   if (shutdown_grace.count() < 0) throw std::invalid_argument("shutdown_grace must be >= 0");
+  for (const std::string& host : allowed_hosts) {
+    if (host_name(host).empty() || host.find(':') != std::string::npos) {
+      throw std::invalid_argument("allowed_hosts: '" + host + "' is not a host name");
+    }
+  }
+  for (const std::string& origin : allowed_origins) {
+    if (!valid_origin(origin)) {
+      throw std::invalid_argument("allowed_origins: '" + origin + "' is not http(s)://host[:port]");
+    }
+  }
 }
 
 struct HttpServer::Impl {
@@ -43,8 +54,14 @@ struct HttpServer::Impl {
         grace(ioc),
         hub(hub_in),
         log(log_in),
-        context(std::make_shared<SessionContext>(
-            SessionContext{options, router, metrics, std::move(hub_in), log_in, {}})) {}
+        context(std::make_shared<SessionContext>(SessionContext{
+            options,
+            router,
+            metrics,
+            std::move(hub_in),
+            log_in,
+            {},
+            OriginPolicy(options.bind, options.allowed_hosts, options.allowed_origins)})) {}
 
   void shutdown(const std::string& reason) {
     if (stopping.exchange(true)) return;  // A signal and stop() may race on two threads.

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstddef>
 #include <string>
+#include <vector>
 
 namespace vlpg::server::http {
 
@@ -20,6 +21,12 @@ struct HttpServerOptions {
   // How long shutdown waits for WebSocket close handshakes before stopping the threads.
   std::chrono::milliseconds shutdown_grace{300};
   std::string stream_path = "/api/v1/stream";  // Where WebSocket upgrades are accepted.
+  // Host names besides localhost, loopback and bound addresses that requests may name in
+  // Host (DNS rebinding defence, OriginPolicy); e.g. "robot.local". Names only, no port.
+  std::vector<std::string> allowed_hosts = {};
+  // Origins besides the service's own that may send mutating requests and open WebSockets,
+  // as "scheme://host[:port]", e.g. "https://app.foxglove.dev".
+  std::vector<std::string> allowed_origins = {};
 
   // Throws std::invalid_argument naming the field when a value is out of range.
   void validate() const;

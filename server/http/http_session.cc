@@ -7,6 +7,7 @@
 
 #include "server/cli/version.h"
 #include "server/http/api_error.h"
+#include "server/http/base64.h"
 #include "server/http/websocket_session.h"
 #include "server/http/websocket_upgrade.h"
 
@@ -20,6 +21,7 @@ namespace {
 
 constexpr std::size_t kMaxDrainBytes = 16u << 20;  // Unread body discarded before a close.
 constexpr std::chrono::seconds kDrainTimeout{2};
+constexpr std::size_t kWebSocketNonceBytes = 16;  // RFC 6455 4.1: the key's decoded size.
 
 double now_s() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
@@ -28,6 +30,12 @@ double now_s() {
 std::string header(const bhttp::request<bhttp::string_body>& req, bhttp::field field) {
   const auto it = req.find(field);
   return it == req.end() ? std::string() : std::string(it->value());
+}
+
+// Methods a browser sends cross-site without asking and that change nothing here.
+bool is_safe_method(bhttp::verb method) {
+  return method == bhttp::verb::get || method == bhttp::verb::head ||
+         method == bhttp::verb::options;
 }
 
 }  // namespace
@@ -43,6 +51,7 @@ void HttpSession::run() {
 }
 
 void HttpSession::do_read() {
+  version_ = 11;
   parser_.emplace();
   parser_->body_limit(context_->options.body_limit_bytes);
   parser_->header_limit(static_cast<std::uint32_t>(context_->options.header_limit_bytes));
@@ -53,6 +62,7 @@ void HttpSession::do_read() {
 }
 
 void HttpSession::on_read_header(beast::error_code ec, std::size_t bytes) {
+  if (!ec) version_ = parser_->get().version() == 10 ? 10 : 11;
   if (ec || parser_->is_done()) return on_read(ec, bytes);
   // A client that asked to wait (curl does for bodies over 1 KiB) is told to send the body
   // now; one over the limit has already failed above with body_limit.
@@ -93,7 +103,12 @@ void HttpSession::on_read(beast::error_code ec, std::size_t) {
 
 void HttpSession::handle_request() {
   const double started = now_s();
-  if (beast::websocket::is_upgrade(parser_->get())) return handle_upgrade(started);
+  const bool upgrade = beast::websocket::is_upgrade(parser_->get());
+  if (std::optional<HttpResponse> refused = refuse_foreign(upgrade)) {
+    return do_write(std::move(*refused), !upgrade && parser_->get().keep_alive(), "refused",
+                    started);
+  }
+  if (upgrade) return handle_upgrade(started);
   bhttp::request<bhttp::string_body> req = parser_->release();
   HttpRequest request;
   request.method = std::string(req.method_string());
@@ -106,10 +121,38 @@ void HttpSession::handle_request() {
   do_write(std::move(d.response), req.keep_alive(), d.route, started);
 }
 
+std::optional<HttpResponse> HttpSession::refuse_foreign(bool upgrade) const {
+  const bhttp::request<bhttp::string_body>& req = parser_->get();
+  const std::string host = header(req, bhttp::field::host);
+  beast::error_code ec;
+  const net::ip::tcp::endpoint local = stream_.socket().local_endpoint(ec);
+  const OriginPolicy& policy = context_->origin_policy;
+  if (!policy.host_allowed(host, ec ? std::string() : local.address().to_string())) {
+    return error_response(403, "forbidden_host",
+                          "Host '" + host +
+                              "' does not name this service (a DNS rebinding defence); serve it "
+                              "with allowed_hosts");
+  }
+  if ((upgrade || !is_safe_method(req.method())) &&
+      !policy.origin_allowed(header(req, bhttp::field::origin), host)) {
+    return error_response(403, "forbidden_origin",
+                          "a page from Origin '" + header(req, bhttp::field::origin) +
+                              "' may not change this service or open its WebSockets; allow it "
+                              "with allowed_origins");
+  }
+  return std::nullopt;
+}
+
 void HttpSession::handle_upgrade(double started) {
   std::string path;
   std::map<std::string, std::string> query;
   split_target(std::string(parser_->get().target()), path, query);
+  const std::optional<std::string> nonce =
+      base64_decode(header(parser_->get(), bhttp::field::sec_websocket_key));
+  if (!nonce || nonce->size() != kWebSocketNonceBytes) {
+    return reply_and_close(400, "bad_request",
+                           "Sec-WebSocket-Key must be the base64 of a 16-byte nonce (RFC 6455)");
+  }
   if (path == context_->options.stream_path) {
     stream_.expires_never();  // The WebSocket stream sets its own timeouts.
     WebsocketSessionOptions ws;
@@ -142,7 +185,7 @@ void HttpSession::reply_and_close(unsigned status, const std::string& code,
 
 void HttpSession::do_write(HttpResponse response, bool keep_alive, const std::string& route,
                            double started) {
-  response_.emplace(static_cast<bhttp::status>(response.status), 11);
+  response_.emplace(static_cast<bhttp::status>(response.status), version_);
   response_->set(bhttp::field::server, std::string("vlpg-nav/") + version());
   response_->set(bhttp::field::content_type, response.content_type);
   for (const auto& [name, value] : response.headers) response_->set(name, value);

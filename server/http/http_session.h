@@ -12,6 +12,7 @@
 #include "server/http/http_server_options.h"
 #include "server/http/json_log.h"
 #include "server/http/metrics_registry.h"
+#include "server/http/origin_policy.h"
 #include "server/http/router.h"
 #include "server/http/stream_hub.h"
 
@@ -31,6 +32,7 @@ struct SessionContext {
   std::shared_ptr<StreamHub> hub;
   JsonLog& log;
   std::map<std::string, UpgradeEndpoint> upgrades;  // By path.
+  OriginPolicy origin_policy;                       // From options' bind and allowed_*.
 };
 
 // One HTTP/1.1 connection (Beast chat-multi's http_session): reads a request with bounded
@@ -53,6 +55,9 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   void on_read(boost::beast::error_code ec, std::size_t bytes);
   void handle_request();
   void handle_upgrade(double started);
+  // The refusal of the request just read when its Host or (for an upgrade or an unsafe
+  // method) its Origin is not this service's; nullopt when it may go on.
+  std::optional<HttpResponse> refuse_foreign(bool upgrade) const;
   void reply_and_close(unsigned status, const std::string& code, const std::string& message);
   void do_write(HttpResponse response, bool keep_alive, const std::string& route, double started);
   void on_write(bool keep_alive, boost::beast::error_code ec, std::size_t bytes);
@@ -68,6 +73,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   std::optional<boost::beast::http::response<boost::beast::http::empty_body>> continue_;
   std::array<char, 4096> drain_buffer_{};
   std::size_t drained_ = 0;
+  unsigned version_ = 11;  // The request's HTTP version (10 or 11): the response's too.
 };
 
 }  // namespace vlpg::server::http

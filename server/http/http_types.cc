@@ -22,7 +22,9 @@ const std::string* RouteRequest::query(const std::string& name) const {
 HttpResponse json_response(unsigned status, const nlohmann::json& body) {
   HttpResponse r;
   r.status = status;
-  r.body = body.dump();
+  // Strings echoed from a request (a path, a query value) may be invalid UTF-8: replace those
+  // bytes with U+FFFD rather than throw, so that every request gets its answer.
+  r.body = body.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   return r;
 }
 

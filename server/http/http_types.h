@@ -39,7 +39,8 @@ struct RouteRequest {
   const std::string* query(const std::string& name) const;
 };
 
-// 'body' serialized as the JSON response body with 'status'.
+// 'body' serialized as the JSON response body with 'status'; invalid UTF-8 in its strings is
+// replaced by U+FFFD.
 HttpResponse json_response(unsigned status, const nlohmann::json& body);
 
 // Splits 'target' into the path and its decoded query parameters.

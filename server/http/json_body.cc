@@ -1,8 +1,11 @@
 #include "server/http/json_body.h"
 
+#include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <limits>
+#include <string_view>
 
 #include "server/http/api_error.h"
 
@@ -26,11 +29,33 @@ std::optional<std::int64_t> parse_int(const std::string& text) {
   return v;
 }
 
+bool is_json_media_type(std::string_view content_type) {
+  std::string_view type = content_type.substr(0, content_type.find(';'));
+  while (!type.empty() && (type.back() == ' ' || type.back() == '\t')) type.remove_suffix(1);
+  constexpr std::string_view kJson = "application/json";
+  return type.size() == kJson.size() &&
+         std::equal(type.begin(), type.end(), kJson.begin(), [](char a, char b) {
+           return std::tolower(static_cast<unsigned char>(a)) == b;
+         });
+}
+
 }  // namespace
 
 nlohmann::json parse_object_body(const HttpRequest& request) {
-  nlohmann::json body = nlohmann::json::parse(request.body, nullptr, false);
-  if (body.is_discarded()) {
+  // A page on another site can POST text/plain without a CORS preflight; a JSON body must say
+  // it is one (an empty body is no body and gets malformed_json below).
+  if (!request.body.empty() && !is_json_media_type(request.content_type)) {
+    throw ApiError(415, "unsupported_media_type",
+                   "the request body must be sent with Content-Type: application/json");
+  }
+  nlohmann::json body;
+  try {
+    body = nlohmann::json::parse(request.body);
+  } catch (const nlohmann::json::out_of_range&) {
+    // The only range error of a parse: a number literal beyond a double (1e999), which the
+    // values' own checks would call non-finite too.
+    throw ApiError(422, "non_finite", "a number is beyond the range of a double");
+  } catch (const nlohmann::json::exception&) {
     throw ApiError(400, "malformed_json", "the request body is not valid JSON");
   }
   if (!body.is_object()) {

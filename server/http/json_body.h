@@ -14,10 +14,11 @@ namespace vlpg::server::http {
 
 // Strict readers of request bodies. Each throws ApiError naming the field by its JSON path
 // ("pose.x", "embedding[3]", "poses[2].id"): 400 malformed_json, invalid_type, missing_field,
-// unknown_field; 422 non_finite, invalid_value, wrong_dim.
+// unknown_field; 415 unsupported_media_type; 422 non_finite, invalid_value, wrong_dim.
 
-// The body as a JSON object (400 malformed_json: not JSON, or not an object). JSON has no
-// NaN or Infinity, and numbers too large for a double are malformed too.
+// The body as a JSON object. 415 unsupported_media_type: a body without Content-Type
+// application/json; 400 malformed_json: not JSON (NaN and Infinity are not), or not an
+// object; 422 non_finite: a number literal beyond a double (1e999).
 nlohmann::json parse_object_body(const HttpRequest& request);
 
 // 'object' must be a JSON object holding only 'allowed' keys.

@@ -91,7 +91,11 @@ HttpResponse Router::run(const Handler& handler, const RouteRequest& request) co
   } catch (const ApiError& e) {
     return error_response(e);
   } catch (const nlohmann::json::exception& e) {
-    return error_response(400, "invalid_json", e.what());
+    // A body of an unexpected shape that a handler's strict reader missed: still the client's
+    // request, but the library's text is ours (it names internals), so it goes to the log.
+    if (internal_error_sink_) internal_error_sink_(e.what());
+    return error_response(400, "malformed_json",
+                          "the request body does not have the expected shape");
   } catch (const std::exception& e) {
     if (internal_error_sink_) internal_error_sink_(e.what());
     return error_response(500, "internal", "internal error; see the service log");

@@ -35,11 +35,12 @@ class Router {
   void add(std::string method, std::string pattern, RouteAccess access, Handler handler);
   // Serves GET requests outside "/api/" that no route matched (the static files).
   void set_fallback(Handler handler);
-  // Called with the message of an unexpected exception a handler threw (it becomes a 500).
+  // Called with the message of an unexpected exception a handler threw (it becomes a 500, or
+  // a 400 malformed_json for a JSON library error; the library's text never reaches a client).
   void set_internal_error_sink(std::function<void(std::string_view)> sink);
 
   // Routes 'request' and runs its handler. Never throws: ApiError becomes its JSON error,
-  // a JSON type error a 400, anything else a 500 (reported to the sink). Unknown paths give
+  // a JSON library error a 400, anything else a 500 (both reported to the sink). Unknown paths give
   // 404, known paths with another method 405 with an Allow header.
   Dispatched dispatch(const HttpRequest& request) const;
 

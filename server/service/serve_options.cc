@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <boost/asio/ip/address.hpp>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdlib>
@@ -9,6 +10,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <vector>
+
+#include "server/http/origin_policy.h"
 
 extern char** environ;
 
@@ -130,6 +133,35 @@ Setting text(std::string key, T ServeOptions::*member, std::string help, bool se
           }};
 }
 
+// A list of strings: a JSON array in a config file, comma-separated in a flag or variable.
+Setting text_list(std::string key, std::vector<std::string> ServeOptions::*member,
+                  std::string help) {
+  return {key, std::move(help),
+          [member](ServeOptions& o, const Json& j, const std::string& source) {
+            if (!j.is_array()) fail(source, "expected an array of strings, got " + j.dump());
+            std::vector<std::string> values;
+            for (const Json& v : j) {
+              if (!v.is_string()) fail(source, "expected an array of strings, got " + j.dump());
+              values.push_back(v.get<std::string>());
+            }
+            o.*member = std::move(values);
+          },
+          [member](ServeOptions& o, const std::string& text, const std::string&) {
+            std::vector<std::string> values;
+            for (std::size_t start = 0; start <= text.size();) {
+              const std::size_t comma = std::min(text.find(',', start), text.size());
+              if (comma > start) values.push_back(text.substr(start, comma - start));
+              start = comma + 1;
+            }
+            o.*member = std::move(values);
+          },
+          [member](const ServeOptions& o) {
+            std::string joined;
+            for (const std::string& v : o.*member) joined += (joined.empty() ? "" : ",") + v;
+            return joined.empty() ? std::string("none") : joined;
+          }};
+}
+
 std::vector<Setting> settings() {
   using O = ServeOptions;
   return {
@@ -140,6 +172,12 @@ std::vector<Setting> settings() {
       text("web_root", &O::web_root, "folder of the static dashboard served at /"),
       text("token", &O::token, "bearer token guarding mutating endpoints (prefer the variable)",
            true),
+      text_list("allowed_hosts", &O::allowed_hosts,
+                "host names besides localhost and this machine's addresses that requests may "
+                "name in Host (comma-separated)"),
+      text_list("allowed_origins", &O::allowed_origins,
+                "origins besides the service's own whose pages may change it and open its "
+                "WebSockets, e.g. https://app.foxglove.dev (comma-separated)"),
       integer("io_threads", &O::io_threads, "I/O threads"),
       integer("body_limit_bytes", &O::body_limit_bytes, "larger request bodies get 413"),
       real("read_timeout_s", &O::read_timeout_s, "seconds per request and keep-alive idle"),
@@ -256,6 +294,25 @@ void ServeOptions::validate() const {
     reject("bind", "binding " + bind +
                        " (not loopback) needs a token (VLPG_TOKEN or --token); refusing "
                        "to serve mutating endpoints unauthenticated");
+  }
+  const auto is_space = [](unsigned char c) { return std::isspace(c) != 0; };
+  if (!token.empty() && std::all_of(token.begin(), token.end(), is_space)) {
+    reject("token",
+           "is only whitespace, which no Authorization header can carry; set a real "
+           "token or none");
+  }
+  if (!token.empty() && (is_space(token.front()) || is_space(token.back()))) {
+    reject("token", "starts or ends with whitespace, which HTTP strips from headers");
+  }
+  for (const std::string& host : allowed_hosts) {
+    if (http::host_name(host).empty() || host.find(':') != std::string::npos) {
+      reject("allowed_hosts", "'" + host + "' is not a host name (letters, digits, '-', '.')");
+    }
+  }
+  for (const std::string& origin : allowed_origins) {
+    if (!http::valid_origin(origin)) {
+      reject("allowed_origins", "'" + origin + "' is not http(s)://host[:port]");
+    }
   }
   if (port < 0 || port > 65535) reject("port", "must be in [0, 65535]");
   if (db.empty()) reject("db", "must not be empty");

@@ -8,6 +8,7 @@
 #include <span>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace vlpg::server {
 
@@ -26,8 +27,14 @@ struct ServeOptions {
   std::filesystem::path db = "vlpg.sqlite";  // SQLite file of the graph.
   std::filesystem::path world = "server/worlds/two_bedroom_house";  // Simulated world folder.
   std::filesystem::path web_root = "web";                           // Static files served at "/".
-  std::string token;   // Bearer token for mutating endpoints; empty = none (loopback only).
-  int io_threads = 2;  // I/O threads, 1..256.
+  std::string token;  // Bearer token for mutating endpoints; empty = none (loopback only).
+  // Host names requests may carry in Host besides localhost and the loopback and bound
+  // addresses (e.g. "robot.local"); others get 403 (DNS rebinding). Empty: those only.
+  std::vector<std::string> allowed_hosts;
+  // Origins besides the service's own whose pages may send mutating requests and open the
+  // WebSockets (e.g. "https://app.foxglove.dev"); others get 403. Empty: the own only.
+  std::vector<std::string> allowed_origins;
+  int io_threads = 2;                       // I/O threads, 1..256.
   std::size_t body_limit_bytes = 1 << 20;   // Larger request bodies get 413, >= 1.
   double read_timeout_s = 30.0;             // Per request (header + body) and keep-alive idle, > 0.
   std::size_t ws_event_queue_limit = 1024;  // Unsent sequenced stream messages per client, >= 1.

@@ -157,7 +157,7 @@ TEST_F(RobotLinkTest, ASecondRobotIsRefusedAndBadMessagesGetErrors) {
   const ApiResponse anonymous =
       ApiClient(server.port())
           .raw(
-              "GET /api/v1/robot HTTP/1.1\r\nHost: x\r\nConnection: Upgrade\r\nUpgrade: "
+              "GET /api/v1/robot HTTP/1.1\r\nHost: 127.0.0.1\r\nConnection: Upgrade\r\nUpgrade: "
               "websocket\r\n"
               "Sec-WebSocket-Version: 13\r\nSec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\n\r\n");
   EXPECT_EQ(anonymous.status, 401u) << anonymous.body;

@@ -163,13 +163,15 @@ TEST_F(ServeBasicsTest, StaticFilesServeTheWebRootAndNothingOutsideIt) {
        {"/../secret.txt", "/js/../../secret.txt", "/%2e%2e/secret.txt",
         "/js/%2E%2E/%2e%2e/secret.txt", "/leak.txt", "//etc/passwd", "/%2fetc%2fpasswd"}) {
     const ApiResponse r = client.raw(std::string("GET ") + escape +
-                                     " HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n");
+                                     " HTTP/1.1\r\nHost: 127.0.0.1\r\nConnection: close\r\n\r\n");
     EXPECT_EQ(r.status, 404u) << escape;
     EXPECT_EQ(r.body.find("TOP-SECRET"), std::string::npos) << escape;
   }
-  EXPECT_EQ(client.raw("GET /a%5c..%5csecret.txt HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n")
-                .status,
-            400u);
+  EXPECT_EQ(
+      client
+          .raw("GET /a%5c..%5csecret.txt HTTP/1.1\r\nHost: 127.0.0.1\r\nConnection: close\r\n\r\n")
+          .status,
+      400u);
   EXPECT_EQ(client.post("/index.html", std::string("{}")).status, 405u);
 }
 
@@ -178,7 +180,7 @@ TEST_F(ServeBasicsTest, AClientThatStallsMidHeaderIsDisconnected) {
   net::io_context ioc;
   tcp::socket socket(ioc);
   socket.connect(tcp::endpoint(net::ip::make_address("127.0.0.1"), server.port()));
-  net::write(socket, net::buffer(std::string("GET /healthz HTTP/1.1\r\nHost: x\r\n")));
+  net::write(socket, net::buffer(std::string("GET /healthz HTTP/1.1\r\nHost: 127.0.0.1\r\n")));
   const auto start = std::chrono::steady_clock::now();
   char byte = 0;
   boost::system::error_code ec;
@@ -198,7 +200,7 @@ TEST_F(ServeBasicsTest, ExpectContinueGetsA100BeforeTheBody) {
   beast::tcp_stream stream(ioc);
   stream.connect(tcp::endpoint(net::ip::make_address("127.0.0.1"), server.port()));
   const std::string body = R"({"object": "stove"})";
-  net::write(stream, net::buffer("POST /api/v1/viewpoints HTTP/1.1\r\nHost: x\r\n"
+  net::write(stream, net::buffer("POST /api/v1/viewpoints HTTP/1.1\r\nHost: 127.0.0.1\r\n"
                                  "Content-Type: application/json\r\nExpect: 100-continue\r\n"
                                  "Content-Length: " +
                                  std::to_string(body.size()) + "\r\n\r\n"));

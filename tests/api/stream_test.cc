@@ -93,7 +93,8 @@ TEST_F(StreamTest, UpgradesElsewhereAre404) {
   ServerProcess server(config());
   ApiClient client(server.port());
   const ApiResponse r = client.raw(
-      "GET /api/v1/other HTTP/1.1\r\nHost: x\r\nConnection: Upgrade\r\nUpgrade: websocket\r\n"
+      "GET /api/v1/other HTTP/1.1\r\nHost: 127.0.0.1\r\nConnection: Upgrade\r\nUpgrade: "
+      "websocket\r\n"
       "Sec-WebSocket-Version: 13\r\nSec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\n\r\n");
   EXPECT_EQ(r.status, 404u);
 }

@@ -221,6 +221,26 @@ TEST_F(MapIoTest, BadValuesAreNamed) {
   expect_error(write_yaml(std::string(kValidYaml) + "just text\n"), "", "line 7");
 }
 
+TEST_F(MapIoTest, ImplausibleGeometryIsRefusedWithTheAcceptedRange) {
+  write_small_pgm();
+  const auto with = [&](const std::string& from, const std::string& to) {
+    std::string yaml = kValidYaml;
+    yaml.replace(yaml.find(from), from.size(), to);
+    return write_yaml(yaml);
+  };
+  expect_error(with("resolution: 0.1", "resolution: 1e-300"), "resolution", "[0.001, 10]");
+  expect_error(with("resolution: 0.1", "resolution: 5e-324"), "resolution", "accepted");
+  expect_error(with("resolution: 0.1", "resolution: 1e300"), "resolution", "accepted");
+  expect_error(with("[1.0, -2.0, 0.5]", "[1e300, -2.0, 0.5]"), "origin", "origin.x 1e+300");
+  expect_error(with("[1.0, -2.0, 0.5]", "[1.0, -2.0, 1e10]"), "origin", "origin.theta");
+  const fs::path yaml = write_yaml(kValidYaml);
+  write("small.pgm", "P5\n20000 1\n255\n" + std::string(20000, '\xfe'));
+  expect_error(yaml, "image", "20000 x 1 cells");
+  // A header that declares more pixels than the file holds fails before they are allocated.
+  write("small.pgm", "P5\n2000000000 2000000000\n255\n\xfe");
+  expect_error(yaml, "image", "2000000000 x 2000000000 pixels");
+}
+
 TEST_F(MapIoTest, MissingOrBrokenFilesAreNamed) {
   try {
     load_map_server_yaml(dir_ / "absent.yaml");

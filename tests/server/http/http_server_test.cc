@@ -50,7 +50,7 @@ class HttpServerTest : public ::testing::Test {
   unsigned upgrade_status(const std::string& path, const std::string& authorization) {
     testing::ApiClient client(port_);
     return client
-        .raw("GET " + path + " HTTP/1.1\r\nHost: x\r\nConnection: Upgrade\r\n" +
+        .raw("GET " + path + " HTTP/1.1\r\nHost: 127.0.0.1\r\nConnection: Upgrade\r\n" +
              "Upgrade: websocket\r\nSec-WebSocket-Version: 13\r\n" +
              "Sec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\n" + authorization + "\r\n")
         .status;

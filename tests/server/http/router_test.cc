@@ -39,6 +39,13 @@ class RouterTest : public ::testing::Test {
                 });
     router_.add("POST", "/api/v1/boom", RouteAccess::kRead,
                 [](const RouteRequest&) -> HttpResponse { throw std::runtime_error("boom"); });
+    router_.add("POST", "/api/v1/shape", RouteAccess::kRead, [](const RouteRequest&) {
+      return json_response(200, {{"n", nlohmann::json("text").get<int>()}});  // Throws.
+    });
+    router_.add("POST", "/api/v1/nul", RouteAccess::kRead, [](const RouteRequest&) -> HttpResponse {
+      throw ApiError(400, "unknown_field", std::string("unknown field 'a\0b'", 19),
+                     std::string("a\0b", 3));
+    });
     router_.set_internal_error_sink([this](std::string_view what) { internal_ = what; });
   }
 
@@ -87,6 +94,34 @@ TEST_F(RouterTest, HandlerFailuresBecomeJsonErrorsAndNeverEscape) {
   EXPECT_EQ(error_code(broken), "internal");
   EXPECT_EQ(broken.body.find("boom"), std::string::npos);  // Internals stay in the log.
   EXPECT_EQ(internal_, "boom");
+}
+
+TEST_F(RouterTest, JsonLibraryErrorsAre400WithoutTheLibrarysText) {
+  const HttpResponse r = router_.dispatch(request("POST", "/api/v1/shape")).response;
+  EXPECT_EQ(r.status, 400u);
+  EXPECT_EQ(error_code(r), "malformed_json");
+  EXPECT_EQ(r.body.find("json.exception"), std::string::npos) << r.body;
+  EXPECT_NE(internal_.find("json.exception"), std::string::npos);  // The log has it.
+}
+
+TEST_F(RouterTest, ErrorMessagesKeepNulBytesAndReplaceInvalidUtf8) {
+  const nlohmann::json nul =
+      nlohmann::json::parse(router_.dispatch(request("POST", "/api/v1/nul")).response.body);
+  EXPECT_EQ(nul["error"]["message"], std::string("unknown field 'a\0b'", 19));
+  EXPECT_EQ(nul["error"]["field"], std::string("a\0b", 3));
+  // The 404 echoes the path: bytes that are not UTF-8 become U+FFFD, the body stays JSON.
+  for (const char* path :
+       {"/api/v1/x/%ff", "/api/v1/\xff", "/api/v1/\xc3\x28", "/api/v1/\xed\xa0\x80"}) {
+    HttpRequest r = request("GET", path);
+    std::string decoded;
+    ASSERT_TRUE(percent_decode(r.path, decoded));
+    r.path = decoded;
+    const HttpResponse response = router_.dispatch(r).response;
+    EXPECT_EQ(response.status, 404u);
+    const nlohmann::json body = nlohmann::json::parse(response.body, nullptr, false);
+    ASSERT_FALSE(body.is_discarded()) << path;
+    EXPECT_NE(body["error"]["message"].get<std::string>().find("\xef\xbf\xbd"), std::string::npos);
+  }
 }
 
 TEST_F(RouterTest, FallbackServesGetOutsideTheApiOnly) {

@@ -132,5 +132,19 @@ TEST(RobotProtocolTest, BadMessagesNameTheField) {
   EXPECT_EQ(error_field(frame.dump()), "invalid_value format");
 }
 
+TEST(RobotProtocolTest, ImplausibleMapsAreRefusedAsOverHttp) {
+  const OccupancyGrid grid(3, 2, 0.05, {1.0, 2.0, 0.0}, {0, 100, -1, 0, 50, 0});
+  const json map = to_json(RobotMessage{MapUpdate{1.0, grid}});
+  json bad = map;
+  bad["map"]["resolution"] = 1e-300;
+  EXPECT_EQ(error_field(bad.dump()), "invalid_map map.resolution");
+  bad = map;
+  bad["map"]["origin"]["x"] = 1e300;
+  EXPECT_EQ(error_field(bad.dump()), "invalid_map map.origin.x");
+  bad = map;
+  bad["map"]["origin"]["theta"] = 1e10;
+  EXPECT_EQ(error_field(bad.dump()), "invalid_map map.origin.theta");
+}
+
 }  // namespace
 }  // namespace vlpg::server::robot
