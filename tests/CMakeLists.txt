@@ -81,19 +81,16 @@ endfunction()
 if(VLPG_NODE AND VLPG_NPM AND VLPG_CHROMIUM)
   set(VLPG_E2E_DIR ${CMAKE_CURRENT_BINARY_DIR}/e2e)
   vlpg_npm_fixture(dashboard_e2e e2e)
-  add_test(NAME dashboard_e2e COMMAND ${VLPG_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/e2e/dashboard_e2e.mjs
-                                      $<TARGET_FILE:vlpg-nav>)
-  set_tests_properties(dashboard_e2e PROPERTIES LABELS e2e TIMEOUT 600 RUN_SERIAL TRUE
-                       FIXTURES_REQUIRED dashboard_e2e_deps
-                       ENVIRONMENT "VLPG_SOURCE_DIR=${PROJECT_SOURCE_DIR};VLPG_CHROMIUM=${VLPG_CHROMIUM};VLPG_E2E_NODE_MODULES=${VLPG_E2E_DIR}/node_modules;VLPG_E2E_ARTIFACTS=${VLPG_E2E_DIR}/artifacts;PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1")
-  # A page from another origin (and a rebinding name) must not drive the service or open its
-  # WebSockets; the dashboard on its own origin must still work. Same harness and packages.
-  add_test(NAME cross_origin_e2e
-           COMMAND ${VLPG_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/e2e/cross_origin_e2e.mjs
-                   $<TARGET_FILE:vlpg-nav>)
-  set_tests_properties(cross_origin_e2e PROPERTIES LABELS e2e TIMEOUT 300 RUN_SERIAL TRUE
-                       FIXTURES_REQUIRED dashboard_e2e_deps
-                       ENVIRONMENT "VLPG_SOURCE_DIR=${PROJECT_SOURCE_DIR};VLPG_CHROMIUM=${VLPG_CHROMIUM};VLPG_E2E_NODE_MODULES=${VLPG_E2E_DIR}/node_modules;VLPG_E2E_ARTIFACTS=${VLPG_E2E_DIR}/artifacts;PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1")
+  # dashboard_e2e: the dashboard itself. cross_origin_e2e: a page from another origin (and a
+  # rebinding name) must not drive the service or open its WebSockets, while the dashboard on
+  # its own origin still works. Same harness and packages.
+  foreach(e2e IN ITEMS dashboard_e2e cross_origin_e2e)
+    add_test(NAME ${e2e} COMMAND ${VLPG_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/e2e/${e2e}.mjs
+                                 $<TARGET_FILE:vlpg-nav>)
+    set_tests_properties(${e2e} PROPERTIES LABELS e2e TIMEOUT 600 RUN_SERIAL TRUE
+                         FIXTURES_REQUIRED dashboard_e2e_deps
+                         ENVIRONMENT "VLPG_SOURCE_DIR=${PROJECT_SOURCE_DIR};VLPG_CHROMIUM=${VLPG_CHROMIUM};VLPG_E2E_NODE_MODULES=${VLPG_E2E_DIR}/node_modules;VLPG_E2E_ARTIFACTS=${VLPG_E2E_DIR}/artifacts;PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1")
+  endforeach()
 else()
   message(STATUS "dashboard_e2e skipped: needs node, npm and chromium (docker/install-deps.sh)")
 endif()

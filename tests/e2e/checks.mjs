@@ -1,5 +1,30 @@
 // A minimal test harness (TAP-like output, one line per check) and page probes.
 
+import fs from 'node:fs';
+import {createRequire} from 'node:module';
+import os from 'node:os';
+import path from 'node:path';
+
+// What every browser test takes from its command line and environment: the vlpg-nav binary
+// (argv[2] or VLPG_CLI_PATH; exits 2 without one), playwright-core's chromium (from
+// VLPG_E2E_NODE_MODULES, default ./node_modules), the artifacts folder (VLPG_E2E_ARTIFACTS,
+// created) and Chromium's flags, 'extraFlags' appended.
+export function browserHarness(script, extraFlags = []) {
+  const cli = process.argv[2] || process.env.VLPG_CLI_PATH;
+  if (!cli || !fs.existsSync(cli)) {
+    console.error(`usage: node ${script} PATH_TO_VLPG_NAV (or set VLPG_CLI_PATH)`);
+    process.exit(2);
+  }
+  const here = path.dirname(new URL(import.meta.url).pathname);
+  const modules = process.env.VLPG_E2E_NODE_MODULES || path.join(here, 'node_modules');
+  const {chromium} = createRequire(path.join(modules, 'noop.js'))('playwright-core');
+  const artifacts = path.resolve(process.env.VLPG_E2E_ARTIFACTS || path.join(os.tmpdir(), 'vlpg-e2e-artifacts'));
+  fs.mkdirSync(artifacts, {recursive: true});
+  const flags = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking',
+                 '--disable-component-update', '--disable-sync', '--no-first-run', ...extraFlags];
+  return {cli, chromium, artifacts, flags};
+}
+
 export class Checks {
   constructor() {
     this.passed = 0;

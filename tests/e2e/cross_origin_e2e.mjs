@@ -8,28 +8,16 @@
 
 import fs from 'node:fs';
 import http from 'node:http';
-import {createRequire} from 'node:module';
 import os from 'node:os';
 import path from 'node:path';
 
-import {Checks} from './checks.mjs';
+import {Checks, browserHarness} from './checks.mjs';
 import {ServerProcess, defaultPaths, seedGraph} from './server.mjs';
 
 const paths = defaultPaths();
-const cli = process.argv[2] || process.env.VLPG_CLI_PATH;
-if (!cli || !fs.existsSync(cli)) {
-  console.error('usage: node cross_origin_e2e.mjs PATH_TO_VLPG_NAV (or set VLPG_CLI_PATH)');
-  process.exit(2);
-}
-const modules = process.env.VLPG_E2E_NODE_MODULES || path.join(path.dirname(new URL(import.meta.url).pathname), 'node_modules');
-const {chromium} = createRequire(path.join(modules, 'noop.js'))('playwright-core');
-const artifacts = path.resolve(process.env.VLPG_E2E_ARTIFACTS || path.join(os.tmpdir(), 'vlpg-e2e-artifacts'));
 // evil.example resolves to this machine, as a rebinding attacker's name would.
-const BROWSER_FLAGS = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking',
-                       '--disable-component-update', '--disable-sync', '--no-first-run',
-                       '--host-resolver-rules=MAP evil.example 127.0.0.1'];
-
-fs.mkdirSync(artifacts, {recursive: true});
+const {cli, chromium, artifacts, flags} =
+    browserHarness('cross_origin_e2e.mjs', ['--host-resolver-rules=MAP evil.example 127.0.0.1']);
 const tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'vlpg-xorigin-'));
 const checks = new Checks();
 let server = null;
@@ -89,7 +77,7 @@ async function run() {
   const missions = async () => (await (await fetch(`${base}/api/v1/missions`)).json()).missions.length;
 
   context = await chromium.launchPersistentContext(path.join(tmp, 'profile'), {
-    executablePath: process.env.VLPG_CHROMIUM || '/usr/bin/chromium', headless: true, args: BROWSER_FLAGS,
+    executablePath: process.env.VLPG_CHROMIUM || '/usr/bin/chromium', headless: true, args: flags,
   });
   const page = context.pages()[0] || await context.newPage();
 

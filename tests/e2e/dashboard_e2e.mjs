@@ -10,29 +10,18 @@
 // web/screenshot.png for the README), VLPG_E2E_MISSION_TIMEOUT_S (default 240).
 
 import fs from 'node:fs';
-import {createRequire} from 'node:module';
 import os from 'node:os';
 import path from 'node:path';
 
-import {Checks, canvasStats} from './checks.mjs';
+import {Checks, browserHarness, canvasStats} from './checks.mjs';
 import {ServerProcess, defaultPaths, seedGraph, worldWithObjectMoved} from './server.mjs';
 
 const paths = defaultPaths();
-const cli = process.argv[2] || process.env.VLPG_CLI_PATH;
-if (!cli || !fs.existsSync(cli)) {
-  console.error('usage: node dashboard_e2e.mjs PATH_TO_VLPG_NAV (or set VLPG_CLI_PATH)');
-  process.exit(2);
-}
-const modules = process.env.VLPG_E2E_NODE_MODULES || path.join(path.dirname(new URL(import.meta.url).pathname), 'node_modules');
-const {chromium} = createRequire(path.join(modules, 'noop.js'))('playwright-core');
-const artifacts = path.resolve(process.env.VLPG_E2E_ARTIFACTS || path.join(os.tmpdir(), 'vlpg-e2e-artifacts'));
+const {cli, chromium, artifacts, flags: BROWSER_FLAGS} = browserHarness('dashboard_e2e.mjs');
 const missionTimeoutMs = Number(process.env.VLPG_E2E_MISSION_TIMEOUT_S || 240) * 1000;
 // The simulated robot at 5x real time: a mission takes seconds, the pacing stays real.
 const serveArgs = (process.env.VLPG_E2E_SERVE_ARGS ?? '--sim-rate 5').split(' ').filter(Boolean);
-const BROWSER_FLAGS = ['--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking',
-                       '--disable-component-update', '--disable-sync', '--no-first-run'];
 
-fs.mkdirSync(artifacts, {recursive: true});
 const tmp = fs.mkdtempSync(path.join(os.tmpdir(), 'vlpg-e2e-'));
 const checks = new Checks();
 let server = null;

@@ -57,6 +57,10 @@ std::int8_t classify(unsigned char v) {
   return -1;
 }
 
+constexpr char kValidYaml[] =
+    "image: small.pgm\nresolution: 0.1\norigin: [1.0, -2.0, 0.5]\nnegate: 0\n"
+    "occupied_thresh: 0.65\nfree_thresh: 0.196\n";
+
 class MapIoTest : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -80,12 +84,15 @@ class MapIoTest : public ::testing::Test {
 
   fs::path write_yaml(const std::string& body) const { return write("map.yaml", body); }
 
+  // kValidYaml with 'from' replaced by 'to', written.
+  fs::path with_yaml(const std::string& from, const std::string& to) const {
+    std::string yaml = kValidYaml;
+    yaml.replace(yaml.find(from), from.size(), to);
+    return write_yaml(yaml);
+  }
+
   fs::path dir_;
 };
-
-constexpr char kValidYaml[] =
-    "image: small.pgm\nresolution: 0.1\norigin: [1.0, -2.0, 0.5]\nnegate: 0\n"
-    "occupied_thresh: 0.65\nfree_thresh: 0.196\n";
 
 TEST_F(MapIoTest, LoadsTheHouseMapExactly) {
   const OccupancyGrid grid = load_map_server_yaml(kHouseYaml);
@@ -201,20 +208,16 @@ TEST_F(MapIoTest, MissingFieldsAreNamed) {
 
 TEST_F(MapIoTest, BadValuesAreNamed) {
   write_small_pgm();
-  const auto with = [&](const std::string& from, const std::string& to) {
-    std::string yaml = kValidYaml;
-    yaml.replace(yaml.find(from), from.size(), to);
-    return write_yaml(yaml);
-  };
-  expect_error(with("resolution: 0.1", "resolution: 0.1abc"), "resolution", "0.1abc");
-  expect_error(with("resolution: 0.1", "resolution: -0.1"), "resolution", "positive");
-  expect_error(with("resolution: 0.1", "resolution: nan"), "resolution", "nan");
-  expect_error(with("[1.0, -2.0, 0.5]", "[1.0, -2.0]"), "origin", "expected 3");
-  expect_error(with("[1.0, -2.0, 0.5]", "[1.0, x, 0.5]"), "origin", "x");
-  expect_error(with("[1.0, -2.0, 0.5]", "1.0, -2.0, 0.5"), "origin", "list");
-  expect_error(with("negate: 0", "negate: 2"), "negate", "2");
-  expect_error(with("free_thresh: 0.196", "free_thresh: 0.9"), "free_thresh", "0.9");
-  expect_error(with("occupied_thresh: 0.65", "occupied_thresh: 1.5"), "occupied_thresh", "1.5");
+  expect_error(with_yaml("resolution: 0.1", "resolution: 0.1abc"), "resolution", "0.1abc");
+  expect_error(with_yaml("resolution: 0.1", "resolution: -0.1"), "resolution", "positive");
+  expect_error(with_yaml("resolution: 0.1", "resolution: nan"), "resolution", "nan");
+  expect_error(with_yaml("[1.0, -2.0, 0.5]", "[1.0, -2.0]"), "origin", "expected 3");
+  expect_error(with_yaml("[1.0, -2.0, 0.5]", "[1.0, x, 0.5]"), "origin", "x");
+  expect_error(with_yaml("[1.0, -2.0, 0.5]", "1.0, -2.0, 0.5"), "origin", "list");
+  expect_error(with_yaml("negate: 0", "negate: 2"), "negate", "2");
+  expect_error(with_yaml("free_thresh: 0.196", "free_thresh: 0.9"), "free_thresh", "0.9");
+  expect_error(with_yaml("occupied_thresh: 0.65", "occupied_thresh: 1.5"), "occupied_thresh",
+               "1.5");
   expect_error(write_yaml(std::string(kValidYaml) + "mode: fuzzy\n"), "mode", "fuzzy");
   expect_error(write_yaml(std::string(kValidYaml) + "colour: red\n"), "colour", "unknown");
   expect_error(write_yaml(std::string(kValidYaml) + "negate: 1\n"), "negate", "twice");
@@ -223,16 +226,11 @@ TEST_F(MapIoTest, BadValuesAreNamed) {
 
 TEST_F(MapIoTest, ImplausibleGeometryIsRefusedWithTheAcceptedRange) {
   write_small_pgm();
-  const auto with = [&](const std::string& from, const std::string& to) {
-    std::string yaml = kValidYaml;
-    yaml.replace(yaml.find(from), from.size(), to);
-    return write_yaml(yaml);
-  };
-  expect_error(with("resolution: 0.1", "resolution: 1e-300"), "resolution", "[0.001, 10]");
-  expect_error(with("resolution: 0.1", "resolution: 5e-324"), "resolution", "accepted");
-  expect_error(with("resolution: 0.1", "resolution: 1e300"), "resolution", "accepted");
-  expect_error(with("[1.0, -2.0, 0.5]", "[1e300, -2.0, 0.5]"), "origin", "origin.x 1e+300");
-  expect_error(with("[1.0, -2.0, 0.5]", "[1.0, -2.0, 1e10]"), "origin", "origin.theta");
+  expect_error(with_yaml("resolution: 0.1", "resolution: 1e-300"), "resolution", "[0.001, 10]");
+  expect_error(with_yaml("resolution: 0.1", "resolution: 5e-324"), "resolution", "accepted");
+  expect_error(with_yaml("resolution: 0.1", "resolution: 1e300"), "resolution", "accepted");
+  expect_error(with_yaml("[1.0, -2.0, 0.5]", "[1e300, -2.0, 0.5]"), "origin", "origin.x 1e+300");
+  expect_error(with_yaml("[1.0, -2.0, 0.5]", "[1.0, -2.0, 1e10]"), "origin", "origin.theta");
   const fs::path yaml = write_yaml(kValidYaml);
   write("small.pgm", "P5\n20000 1\n255\n" + std::string(20000, '\xfe'));
   expect_error(yaml, "image", "20000 x 1 cells");
