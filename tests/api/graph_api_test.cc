@@ -180,7 +180,7 @@ TEST_F(GraphApiTest, BadNodeInsertsAreRefusedAndChangeNothing) {
       {"{\"pose\":", 400, "malformed_json", ""},
       {"42", 400, "malformed_json", ""},
       {nan_body, 400, "malformed_json", ""},
-      {inf_body, 400, "malformed_json", ""},
+      {inf_body, 422, "non_finite", ""},  // A literal beyond a double, as README says.
       {wrong_dim.dump(), 422, "wrong_dim", "embedding"},
       {overflow.dump(), 422, "non_finite", "embedding[7]"},
       {zero.dump(), 422, "zero_embedding", "embedding"},
