@@ -22,8 +22,8 @@ const std::string* RouteRequest::query(const std::string& name) const {
 HttpResponse json_response(unsigned status, const nlohmann::json& body) {
   HttpResponse r;
   r.status = status;
-  // Strings may echo request bytes that are not UTF-8 (a path, a query value): they are sent
-  // with U+FFFD in place of the invalid bytes rather than failing the response.
+  // Strings echoed from a request (a path, a query value) may be invalid UTF-8: replace those
+  // bytes with U+FFFD rather than throw, so that every request gets its answer.
   r.body = body.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
   return r;
 }
