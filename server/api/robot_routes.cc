@@ -53,7 +53,8 @@ void register_robot_routes(http::Router& router, const MissionService& missions,
 
 void register_robot_link(http::HttpServer& server, http::MetricsRegistry& metrics,
                          robot::RobotLink& link, http::JsonLog& log,
-                         const robot::RobotSessionOptions& options) {
+                         const http::WsConnectionOptions& options) {
+  options.validate();
   server.add_websocket_endpoint(robot::kRobotLinkPath, http::RouteAccess::kMutating,
                                 [&link, &log, options](http::UpgradedConnection&& c) {
                                   std::make_shared<robot::RobotSession>(std::move(c.socket), link,

@@ -19,7 +19,7 @@ void register_robot_routes(http::Router& router, const MissionService& missions,
 // endpoint) and its metrics. Call before server.listen().
 void register_robot_link(http::HttpServer& server, http::MetricsRegistry& metrics,
                          robot::RobotLink& link, http::JsonLog& log,
-                         const robot::RobotSessionOptions& options);
+                         const http::WsConnectionOptions& options);
 
 }  // namespace vlpg::server
 

@@ -164,7 +164,7 @@ int serve(const ServeOptions& options, http::JsonLog& log) {
   http::HttpServer server(server_options(options), router, metrics, hub, log);
   foxglove::add_foxglove_endpoint(server, foxglove, options);
   if (link) {
-    robot::RobotSessionOptions robot_options;
+    http::WsConnectionOptions robot_options = robot::robot_connection_options();
     robot_options.read_message_max_bytes = options.robot_message_max_bytes;
     robot_options.idle_timeout =
         std::chrono::seconds(static_cast<long>(std::max(1.0, options.robot_timeout_s)));

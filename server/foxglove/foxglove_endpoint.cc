@@ -27,10 +27,11 @@ std::shared_ptr<FoxgloveBridge> make_foxglove_bridge(const ServeOptions& options
 
 void add_foxglove_endpoint(http::HttpServer& server, std::shared_ptr<FoxgloveBridge> bridge,
                            const ServeOptions& options) {
-  FoxgloveSessionOptions session;
+  http::WsConnectionOptions session;
   session.read_message_max_bytes = options.ws_message_max_bytes;
   session.idle_timeout =
       std::chrono::seconds(static_cast<long>(std::max(1.0, options.ws_idle_timeout_s)));
+  session.validate();
   server.add_websocket_endpoint(
       kFoxglovePath, http::RouteAccess::kRead,
       [bridge = std::move(bridge), session](http::UpgradedConnection&& connection) {

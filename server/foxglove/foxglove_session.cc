@@ -1,6 +1,5 @@
 #include "server/foxglove/foxglove_session.h"
 
-#include <boost/asio/buffer.hpp>
 #include <boost/asio/post.hpp>
 #include <string_view>
 #include <utility>
@@ -11,8 +10,8 @@
 
 namespace vlpg::server::foxglove {
 
-namespace beast = boost::beast;
-namespace websocket = beast::websocket;
+namespace bhttp = boost::beast::http;
+namespace websocket = boost::beast::websocket;
 namespace net = boost::asio;
 
 namespace {
@@ -31,83 +30,84 @@ bool offers_subprotocol(std::string_view offered) {
   return false;
 }
 
+// The entries of one subscribe or unsubscribe that were refused, answered as one status: a
+// client that reads promptly must not be closed for "too many unread replies" because one
+// message named a thousand unknown channels.
+class Refusals {
+ public:
+  static constexpr std::size_t kListed = 8;  // Reasons spelled out; the rest are counted.
+
+  void add(std::string reason) {
+    if (reasons_.size() < kListed) reasons_.push_back(std::move(reason));
+    ++count_;
+  }
+  bool empty() const { return count_ == 0; }
+  // "subscribe: no channel 99" or "subscribe: 3 of 5 entries refused: no channel 98; ...".
+  std::string message(const std::string& op, std::size_t entries) const {
+    std::string text = op + ": ";
+    if (count_ > 1) {
+      text += std::to_string(count_) + " of " + std::to_string(entries) + " entries refused: ";
+    }
+    for (std::size_t i = 0; i < reasons_.size(); ++i) text += (i ? "; " : "") + reasons_[i];
+    if (count_ > reasons_.size()) {
+      text += "; and " + std::to_string(count_ - reasons_.size()) + " more";
+    }
+    return text;
+  }
+
+ private:
+  std::vector<std::string> reasons_;
+  std::size_t count_ = 0;
+};
+
+http::WsConnectionOptions with_queue_limit(http::WsConnectionOptions options, std::size_t limit) {
+  options.send_queue_limit = limit;
+  return options;
+}
+
 }  // namespace
 
 FoxgloveSession::FoxgloveSession(net::ip::tcp::socket&& socket,
                                  std::shared_ptr<FoxgloveBridge> bridge,
-                                 FoxgloveSessionOptions options)
-    : ws_(std::move(socket)), bridge_(std::move(bridge)), options_(options) {}
+                                 http::WsConnectionOptions options)
+    : bridge_(std::move(bridge)),
+      connection_(std::move(socket),
+                  with_queue_limit(options, bridge_->options().event_queue_limit), kChannelCount,
+                  *this) {}
 
 FoxgloveSession::~FoxgloveSession() { bridge_->leave(this); }
 
-void FoxgloveSession::run(beast::http::request<beast::http::string_body> request) {
-  const beast::string_view offered = request[beast::http::field::sec_websocket_protocol];
+void FoxgloveSession::run(bhttp::request<bhttp::string_body> request) {
+  const boost::beast::string_view offered = request[bhttp::field::sec_websocket_protocol];
   if (!offers_subprotocol(std::string_view(offered.data(), offered.size()))) {
-    return reject(std::string("this endpoint speaks the Foxglove WebSocket protocol: offer the ") +
-                  kSubprotocol + " subprotocol");
+    http::WsConnection::Response rejection;
+    rejection.result(bhttp::status::bad_request);
+    rejection.set(bhttp::field::content_type, "text/plain");
+    rejection.body() =
+        std::string("this endpoint speaks the Foxglove WebSocket protocol: offer the ") +
+        kSubprotocol + " subprotocol\n";
+    return connection_.reject(shared_from_this(), std::move(rejection));
   }
-  websocket::stream_base::timeout timeout =
-      websocket::stream_base::timeout::suggested(beast::role_type::server);
-  timeout.idle_timeout = options_.idle_timeout;
-  ws_.set_option(timeout);
-  ws_.set_option(websocket::stream_base::decorator([](websocket::response_type& res) {
-    res.set(beast::http::field::server, std::string("vlpg-nav/") + version());
-    res.set(beast::http::field::sec_websocket_protocol, kSubprotocol);
-  }));
-  ws_.read_message_max(options_.read_message_max_bytes);
-  ws_.async_accept(request,
-                   beast::bind_front_handler(&FoxgloveSession::on_accept, shared_from_this()));
+  connection_.accept(shared_from_this(), std::move(request), kSubprotocol);
 }
 
-void FoxgloveSession::reject(std::string reason) {
-  rejection_.result(beast::http::status::bad_request);
-  rejection_.set(beast::http::field::content_type, "text/plain");
-  rejection_.keep_alive(false);
-  rejection_.body() = std::move(reason) + "\n";
-  rejection_.prepare_payload();
-  ws_.next_layer().expires_after(std::chrono::seconds(10));
-  beast::http::async_write(
-      ws_.next_layer(), rejection_, [self = shared_from_this()](beast::error_code, std::size_t) {
-        beast::error_code ignored;
-        self->ws_.next_layer().socket().shutdown(net::ip::tcp::socket::shutdown_both, ignored);
-      });
-}
-
-void FoxgloveSession::on_accept(beast::error_code ec) {
-  if (ec) return;  // The handshake failed; the session ends with this handler.
-  open_ = true;
+void FoxgloveSession::on_open() {
   bridge_->join(shared_from_this());
-  enqueue_control(server_info("vlpg-nav " + std::string(version()), {}, {}, bridge_->session_id()));
-  enqueue_control(advertise(advertised_channels()));
-  do_read();
+  reply(server_info("vlpg-nav " + std::string(version()), {}, {}, bridge_->session_id()));
+  reply(advertise(advertised_channels()));
 }
 
-void FoxgloveSession::do_read() {
-  ws_.async_read(buffer_, beast::bind_front_handler(&FoxgloveSession::on_read, shared_from_this()));
+void FoxgloveSession::on_closed() { bridge_->leave(this); }
+
+void FoxgloveSession::on_binary(std::string data) {
+  const auto binary = parse_client_binary(data);
+  status_error(std::holds_alternative<ProtocolError>(binary)
+                   ? std::get<ProtocolError>(binary).message
+                   : "client message data needs the clientPublish capability, which this "
+                     "server does not offer");
 }
 
-void FoxgloveSession::on_read(beast::error_code ec, std::size_t) {
-  if (ec) {
-    // Closed by the peer, timed out, or a message over read_message_max (Beast then fails the
-    // connection with 1009): nothing more to read; pending writes fail on their own.
-    open_ = false;
-    return;
-  }
-  const std::string data = beast::buffers_to_string(buffer_.data());
-  buffer_.consume(buffer_.size());
-  if (ws_.got_text()) {
-    handle_text(data);
-  } else {
-    const auto binary = parse_client_binary(data);
-    status_error(std::holds_alternative<ProtocolError>(binary)
-                     ? std::get<ProtocolError>(binary).message
-                     : "client message data needs the clientPublish capability, which this "
-                       "server does not offer");
-  }
-  do_read();
-}
-
-void FoxgloveSession::handle_text(const std::string& text) {
+void FoxgloveSession::on_text(std::string text) {
   const ClientMessage message = parse_client_message(text);
   if (const auto* error = std::get_if<ProtocolError>(&message)) return status_error(error->message);
   if (const auto* s = std::get_if<Subscribe>(&message)) return handle_subscribe(*s);
@@ -118,20 +118,21 @@ void FoxgloveSession::handle_text(const std::string& text) {
 }
 
 void FoxgloveSession::handle_subscribe(const Subscribe& subscribe) {
+  Refusals refused;
   for (const Subscription& s : subscribe.subscriptions) {
     const std::optional<Channel> channel = channel_from_id(s.channel_id);
     if (!channel) {
-      status_error("subscribe: no channel " + std::to_string(s.channel_id));
+      refused.add("no channel " + std::to_string(s.channel_id));
       continue;
     }
     if (subscriptions_.count(s.id) != 0) {
-      status_error("subscribe: subscription id " + std::to_string(s.id) + " is in use");
+      refused.add("subscription id " + std::to_string(s.id) + " is in use");
       continue;
     }
     auto& owner = subscription_of_[static_cast<std::size_t>(*channel)];
     if (owner) {
-      status_error("subscribe: channel " + std::to_string(s.channel_id) +
-                   " already has subscription " + std::to_string(*owner));
+      refused.add("channel " + std::to_string(s.channel_id) + " already has subscription " +
+                  std::to_string(*owner));
       continue;
     }
     owner = s.id;
@@ -143,148 +144,69 @@ void FoxgloveSession::handle_subscribe(const Subscribe& subscribe) {
       }
     }
   }
+  if (!refused.empty()) {
+    status_error(refused.message("subscribe", subscribe.subscriptions.size()));
+  }
 }
 
 void FoxgloveSession::handle_unsubscribe(const Unsubscribe& unsubscribe) {
+  Refusals refused;
   for (const std::uint32_t id : unsubscribe.subscription_ids) {
     const auto it = subscriptions_.find(id);
     if (it == subscriptions_.end()) {
-      status_error("unsubscribe: no subscription " + std::to_string(id));
+      refused.add("no subscription " + std::to_string(id));
       continue;
     }
     const auto index = static_cast<std::size_t>(it->second);
     channels_.fetch_and(~(1u << static_cast<unsigned>(index)));
     subscription_of_[index].reset();
-    latest_[index].reset();  // Queued messages of the channel are skipped at write time.
+    connection_.discard(index);  // Nothing more of the channel goes out.
     subscriptions_.erase(it);
+  }
+  if (!refused.empty()) {
+    status_error(refused.message("unsubscribe", unsubscribe.subscription_ids.size()));
   }
 }
 
 void FoxgloveSession::send(const ChannelMessage& message) {
-  net::post(ws_.get_executor(),
-            beast::bind_front_handler(&FoxgloveSession::on_send, shared_from_this(), message));
-}
-
-void FoxgloveSession::close_going_away() {
-  net::post(ws_.get_executor(), [self = shared_from_this()] {
-    self->do_close(static_cast<std::uint16_t>(websocket::close_code::going_away),
-                   "service shutting down");
+  net::post(connection_.get_executor(), [self = shared_from_this(), message] {
+    if (self->subscription_of_[static_cast<std::size_t>(message.channel)]) {
+      self->enqueue_message(message);
+    }
   });
 }
 
-void FoxgloveSession::on_send(ChannelMessage message) {
-  if (!open_ || !subscription_of_[static_cast<std::size_t>(message.channel)]) return;
-  enqueue_message(std::move(message));
+void FoxgloveSession::close_going_away() {
+  net::post(connection_.get_executor(), [self = shared_from_this()] {
+    self->connection_.close(static_cast<std::uint16_t>(websocket::close_code::going_away),
+                            "service shutting down");
+  });
 }
 
 void FoxgloveSession::enqueue_message(ChannelMessage message) {
-  const Channel channel = message.channel;
-  if (is_latest_only(channel)) {
-    auto& slot = latest_[static_cast<std::size_t>(channel)];
-    if (!slot) queue_.push_back({Pending::Kind::kLatestMarker, channel, nullptr, {}});
-    slot = std::move(message);  // An unsent older message of the channel is replaced.
-  } else {
-    if (queued_ >= bridge_->options().event_queue_limit) {
-      do_close(http::kCloseTooFarBehind, "too far behind; resync from REST by seq");
-      return;
-    }
-    queue_.push_back({Pending::Kind::kMessage, channel, nullptr, std::move(message)});
-    ++queued_;
+  const auto index = static_cast<std::size_t>(message.channel);
+  if (!message.payload) return;
+  http::WsFrame frame;
+  frame.body = std::move(message.payload);
+  frame.head = message_data_header(*subscription_of_[index], message.timestamp_ns);
+  frame.binary = true;
+  frame.key = index;
+  if (is_latest_only(message.channel)) {
+    connection_.send_latest(index, std::move(frame));  // Replaces an unsent older one.
+  } else if (!connection_.send(std::move(frame))) {
+    connection_.close(http::kCloseTooFarBehind, "too far behind; resync from REST by seq");
   }
-  if (!writing_) do_write();
 }
 
-void FoxgloveSession::enqueue_control(std::string text) {
-  if (!open_) return;
-  if (queued_ >= bridge_->options().event_queue_limit) {
-    do_close(static_cast<std::uint16_t>(websocket::close_code::policy_error),
-             "too many unread replies");
-    return;
+void FoxgloveSession::reply(std::string text) {
+  if (!connection_.send(http::text_frame(std::move(text)))) {
+    connection_.close(static_cast<std::uint16_t>(websocket::close_code::policy_error),
+                      "too many unread replies");
   }
-  queue_.push_back({Pending::Kind::kControl,
-                    Channel::kEvents,
-                    std::make_shared<const std::string>(std::move(text)),
-                    {}});
-  ++queued_;
-  if (!writing_) do_write();
 }
 
 void FoxgloveSession::status_error(const std::string& message) {
-  enqueue_control(status(StatusLevel::kError, message));
-}
-
-void FoxgloveSession::do_write() {
-  while (!queue_.empty()) {
-    Pending next = std::move(queue_.front());
-    queue_.pop_front();
-    if (next.kind == Pending::Kind::kControl) {
-      --queued_;
-      in_flight_ = std::move(next.text);
-      writing_ = true;
-      ws_.text(true);
-      ws_.async_write(net::buffer(*in_flight_),
-                      beast::bind_front_handler(&FoxgloveSession::on_write, shared_from_this()));
-      return;
-    }
-    ChannelMessage message;
-    if (next.kind == Pending::Kind::kMessage) {
-      --queued_;
-      message = std::move(next.message);
-    } else {
-      auto& slot = latest_[static_cast<std::size_t>(next.channel)];
-      if (!slot) continue;  // Unsubscribed since it was queued.
-      message = std::move(*slot);
-      slot.reset();
-    }
-    const auto& subscription = subscription_of_[static_cast<std::size_t>(message.channel)];
-    if (!subscription || !message.payload) continue;
-    header_ = message_data_header(*subscription, message.timestamp_ns);
-    in_flight_ = std::move(message.payload);
-    writing_ = true;
-    ws_.binary(true);
-    const std::array<net::const_buffer, 2> frame{net::buffer(header_), net::buffer(*in_flight_)};
-    ws_.async_write(frame,
-                    beast::bind_front_handler(&FoxgloveSession::on_write, shared_from_this()));
-    return;
-  }
-}
-
-void FoxgloveSession::on_write(beast::error_code ec, std::size_t) {
-  writing_ = false;
-  in_flight_.reset();
-  if (ec) {
-    open_ = false;
-    drop_pending();
-    return;
-  }
-  if (close_after_write_) {
-    close_after_write_ = false;
-    ws_.async_close(
-        websocket::close_reason(static_cast<websocket::close_code>(close_code_), close_reason_),
-        [self = shared_from_this()](beast::error_code) {});
-    return;
-  }
-  if (open_) do_write();
-}
-
-void FoxgloveSession::do_close(std::uint16_t code, std::string reason) {
-  if (!open_) return;
-  open_ = false;
-  drop_pending();  // What is queued will never be sent: free it now.
-  if (writing_) {
-    close_after_write_ = true;
-    close_code_ = code;
-    close_reason_ = std::move(reason);
-    return;
-  }
-  ws_.async_close(websocket::close_reason(static_cast<websocket::close_code>(code), reason),
-                  [self = shared_from_this()](beast::error_code) {});
-}
-
-void FoxgloveSession::drop_pending() {
-  queue_.clear();
-  latest_ = {};
-  queued_ = 0;
+  reply(status(StatusLevel::kError, message));
 }
 
 }  // namespace vlpg::server::foxglove

@@ -3,12 +3,9 @@
 
 #include <array>
 #include <atomic>
-#include <boost/beast/core.hpp>
+#include <boost/asio/ip/tcp.hpp>
 #include <boost/beast/http.hpp>
-#include <boost/beast/websocket.hpp>
-#include <chrono>
 #include <cstdint>
-#include <deque>
 #include <memory>
 #include <optional>
 #include <string>
@@ -17,24 +14,23 @@
 #include "server/foxglove/foxglove_bridge.h"
 #include "server/foxglove/foxglove_channel.h"
 #include "server/foxglove/foxglove_protocol.h"
+#include "server/http/ws_connection.h"
 
 namespace vlpg::server::foxglove {
 
-struct FoxgloveSessionOptions {
-  std::size_t read_message_max_bytes = 64 * 1024;  // Largest client message, bytes.
-  std::chrono::seconds idle_timeout{60};           // No traffic for this long closes, s.
-};
-
-// One Foxglove WebSocket protocol v1 client (Beast chat-multi's websocket_session). Runs on
-// its socket's strand; send() and close_going_away() may be called from any thread. One write
-// is in flight at a time; a subscribed latest-only channel keeps at most its newest unsent
-// message (as the dashboard stream), events queue up to the bridge's event_queue_limit (one
-// more closes with 4008, as the dashboard). A malformed or unsupported client message gets a
-// status message of level error; the connection stays up.
-class FoxgloveSession : public std::enable_shared_from_this<FoxgloveSession> {
+// One Foxglove WebSocket protocol v1 client: the protocol over a WsConnection (transport,
+// limits, outbox). send() and close_going_away() may be called from any thread; the rest runs
+// on the socket's strand. A subscribed latest-only channel keeps at most its newest unsent
+// message (as the dashboard stream); events and replies queue up to the bridge's
+// event_queue_limit (one more event closes with 4008, as the dashboard). A malformed or
+// unsupported client message gets one status message of level error, however many of its
+// entries were refused; the connection stays up.
+class FoxgloveSession : public std::enable_shared_from_this<FoxgloveSession>,
+                        private http::WsHandler {
  public:
+  // 'options'.send_queue_limit is replaced by the bridge's event_queue_limit.
   FoxgloveSession(boost::asio::ip::tcp::socket&& socket, std::shared_ptr<FoxgloveBridge> bridge,
-                  FoxgloveSessionOptions options);
+                  http::WsConnectionOptions options);
   ~FoxgloveSession();
 
   // Accepts the upgrade 'request' with subprotocol foxglove.websocket.v1 (answers 400 when the
@@ -51,48 +47,23 @@ class FoxgloveSession : public std::enable_shared_from_this<FoxgloveSession> {
   void close_going_away();
 
  private:
-  // A queued frame: a control text, a sequenced message, or a marker for latest_[channel].
-  struct Pending {
-    enum class Kind { kControl, kMessage, kLatestMarker } kind = Kind::kControl;
-    Channel channel = Channel::kEvents;
-    std::shared_ptr<const std::string> text;  // kControl.
-    ChannelMessage message;                   // kMessage.
-  };
+  // http::WsHandler.
+  void on_open() override;
+  void on_text(std::string text) override;
+  void on_binary(std::string data) override;
+  void on_closed() override;
 
-  void reject(std::string reason);
-  void on_accept(boost::beast::error_code ec);
-  void do_read();
-  void on_read(boost::beast::error_code ec, std::size_t bytes);
-  void handle_text(const std::string& text);
   void handle_subscribe(const Subscribe& subscribe);
   void handle_unsubscribe(const Unsubscribe& unsubscribe);
-  void on_send(ChannelMessage message);
   void enqueue_message(ChannelMessage message);
-  void enqueue_control(std::string text);
+  void reply(std::string text);
   void status_error(const std::string& message);
-  void do_write();
-  void on_write(boost::beast::error_code ec, std::size_t bytes);
-  void do_close(std::uint16_t code, std::string reason);
-  void drop_pending();
 
-  boost::beast::websocket::stream<boost::beast::tcp_stream> ws_;
-  boost::beast::flat_buffer buffer_;
   std::shared_ptr<FoxgloveBridge> bridge_;
-  FoxgloveSessionOptions options_;
+  http::WsConnection connection_;
   std::atomic<std::uint32_t> channels_{0};  // Bit i: Channel(i) has a subscription.
   std::unordered_map<std::uint32_t, Channel> subscriptions_;  // Subscription id -> channel.
   std::array<std::optional<std::uint32_t>, kChannelCount> subscription_of_{};
-  std::deque<Pending> queue_;
-  std::array<std::optional<ChannelMessage>, kChannelCount> latest_;
-  std::size_t queued_ = 0;  // Non-marker entries of queue_.
-  std::string header_;      // Of the Message Data frame in flight.
-  std::shared_ptr<const std::string> in_flight_;
-  boost::beast::http::response<boost::beast::http::string_body> rejection_;
-  bool open_ = false;
-  bool writing_ = false;
-  bool close_after_write_ = false;
-  std::uint16_t close_code_ = 0;
-  std::string close_reason_;
 };
 
 }  // namespace vlpg::server::foxglove

@@ -112,7 +112,7 @@ void HttpSession::handle_upgrade(double started) {
   split_target(std::string(parser_->get().target()), path, query);
   if (path == context_->options.stream_path) {
     stream_.expires_never();  // The WebSocket stream sets its own timeouts.
-    WebsocketSessionOptions ws;
+    WsConnectionOptions ws;
     ws.read_message_max_bytes = context_->options.ws_read_message_max_bytes;
     ws.idle_timeout = context_->options.ws_idle_timeout;
     std::make_shared<WebsocketSession>(stream_.release_socket(), context_->hub, ws)

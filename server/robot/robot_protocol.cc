@@ -13,10 +13,11 @@
 namespace vlpg::server::robot {
 namespace {
 
-using http::ApiError;
 using nlohmann::json;
 
 constexpr std::int64_t kMaxSeconds = std::int64_t{1} << 40;
+
+Pose2 read_ros_pose(const json& value, const std::string& path);
 
 std::string join(const std::string& path, const char* key) {
   return path.empty() ? std::string(key) : path + "." + key;
@@ -36,7 +37,7 @@ double parse_stamp(const json& header) {
                                              "header.stamp.nanosec", 0, 999'999'999);
   if (const json* frame = http::optional(header, "frame_id");
       frame && http::string_value(*frame, "header.frame_id") != "map") {
-    throw ApiError(422, "invalid_value", "poses are in the \"map\" frame", "header.frame_id");
+    throw RobotProtocolError("invalid_value", "poses are in the \"map\" frame", "header.frame_id");
   }
   return static_cast<double>(sec) + 1e-9 * static_cast<double>(nanosec);
 }
@@ -62,11 +63,12 @@ Detection parse_detection(const json& value) {
   d.u_max = pixel("u_max");
   d.v_max = pixel("v_max");
   if (d.u_max < d.u_min || d.v_max < d.v_min) {
-    throw ApiError(422, "invalid_value", "the box's max must not be below its min", "detection");
+    throw RobotProtocolError("invalid_value", "the box's max must not be below its min",
+                             "detection");
   }
   d.score = number_at(value, "score", "detection");
   if (d.score < 0.0 || d.score > 1.0) {
-    throw ApiError(422, "invalid_value", "must be in [0, 1]", "detection.score");
+    throw RobotProtocolError("invalid_value", "must be in [0, 1]", "detection.score");
   }
   if (const json* label = http::optional(value, "label")) {
     d.label = http::string_value(*label, "detection.label");
@@ -76,8 +78,8 @@ Detection parse_detection(const json& value) {
 
 RobotCapabilities parse_capabilities(const json& value) {
   if (!value.is_array() || value.empty()) {
-    throw ApiError(422, "invalid_value", "a non-empty array of \"cmd_vel\", \"goal_pose\"",
-                   "capabilities");
+    throw RobotProtocolError("invalid_value", "a non-empty array of \"cmd_vel\", \"goal_pose\"",
+                             "capabilities");
   }
   RobotCapabilities caps{false, false};
   for (const json& c : value) {
@@ -87,7 +89,8 @@ RobotCapabilities parse_capabilities(const json& value) {
     } else if (name == "goal_pose") {
       caps.goal_pose = true;
     } else {
-      throw ApiError(422, "invalid_value", "unknown capability \"" + name + "\"", "capabilities");
+      throw RobotProtocolError("invalid_value", "unknown capability \"" + name + "\"",
+                               "capabilities");
     }
   }
   return caps;
@@ -98,7 +101,7 @@ Hello parse_hello(const json& body) {
   Hello h;
   h.name = http::string_value(http::required(body, "name", ""), "name");
   if (h.name.empty() || h.name.size() > 64) {
-    throw ApiError(422, "invalid_value", "1 to 64 characters", "name");
+    throw RobotProtocolError("invalid_value", "1 to 64 characters", "name");
   }
   h.protocol = static_cast<int>(
       http::integer(http::required(body, "protocol", ""), "protocol", 1, kProtocolVersion));
@@ -111,7 +114,7 @@ Odometry parse_odometry(const json& body) {
                       {"op", "header", "child_frame_id", "pose", "twist", "ground_truth"});
   Odometry o;
   o.stamp_s = header_stamp(body);
-  o.state.pose = parse_ros_pose(http::required(body, "pose", ""), "pose");
+  o.state.pose = read_ros_pose(http::required(body, "pose", ""), "pose");
   const json& twist = http::required(body, "twist", "");
   http::expect_object(twist, "twist", {"linear", "angular"});
   const json& linear = http::required(twist, "linear", "twist");
@@ -121,7 +124,7 @@ Odometry parse_odometry(const json& body) {
   o.state.v_mps = number_at(linear, "x", "twist.linear");
   o.state.w_radps = number_at(angular, "z", "twist.angular");
   if (const json* truth = http::optional(body, "ground_truth")) {
-    o.ground_truth = parse_ros_pose(*truth, "ground_truth");
+    o.ground_truth = read_ros_pose(*truth, "ground_truth");
   }
   return o;
 }
@@ -131,7 +134,7 @@ DetectionReport parse_detection_report(const json& body) {
   DetectionReport r;
   r.stamp_s = header_stamp(body);
   r.object = http::string_value(http::required(body, "object", ""), "object");
-  r.camera_pose = parse_ros_pose(http::required(body, "camera_pose", ""), "camera_pose");
+  r.camera_pose = read_ros_pose(http::required(body, "camera_pose", ""), "camera_pose");
   if (const json* d = http::optional(body, "detection")) r.detection = parse_detection(*d);
   return r;
 }
@@ -141,11 +144,11 @@ Frame parse_frame(const json& body) {
   Frame f;
   f.stamp_s = header_stamp(body);
   if (http::string_value(http::required(body, "format", ""), "format") != "jpeg") {
-    throw ApiError(422, "invalid_value", "the only format is \"jpeg\"", "format");
+    throw RobotProtocolError("invalid_value", "the only format is \"jpeg\"", "format");
   }
   auto bytes = http::base64_decode(http::string_value(http::required(body, "data", ""), "data"));
   if (!bytes || bytes->size() < 4) {
-    throw ApiError(422, "invalid_value", "data is not base64 of a JPEG", "data");
+    throw RobotProtocolError("invalid_value", "data is not base64 of a JPEG", "data");
   }
   f.jpeg = std::move(*bytes);
   return f;
@@ -162,7 +165,7 @@ NavigationFeedback parse_navigation(const json& body, bool result) {
     } else if (status == "aborted" || status == "canceled") {
       n.status = NavigationStatus::kFailed;
     } else {
-      throw ApiError(422, "invalid_value", "one of succeeded, aborted, canceled", "status");
+      throw RobotProtocolError("invalid_value", "one of succeeded, aborted, canceled", "status");
     }
     return n;
   }
@@ -175,7 +178,7 @@ NavigationFeedback parse_navigation(const json& body, bool result) {
 json parse_text(std::string_view text) {
   json body = json::parse(text, nullptr, false);
   if (body.is_discarded() || !body.is_object()) {
-    throw ApiError(400, "malformed_json", "each frame is one JSON object");
+    throw RobotProtocolError("malformed_json", "each frame is one JSON object");
   }
   return body;
 }
@@ -201,7 +204,9 @@ json ros_pose_json(const Pose2& pose) {
             {"w", std::cos(0.5 * pose.theta)}}}};
 }
 
-Pose2 parse_ros_pose(const json& value, const std::string& path) {
+namespace {
+
+Pose2 read_ros_pose(const json& value, const std::string& path) {
   http::expect_object(value, path, {"position", "orientation"});
   const json& p = http::required(value, "position", path);
   const json& q = http::required(value, "orientation", path);
@@ -215,14 +220,14 @@ Pose2 parse_ros_pose(const json& value, const std::string& path) {
   const double qw = number_at(q, "w", q_path);
   const double norm = std::sqrt(qx * qx + qy * qy + qz * qz + qw * qw);
   if (std::abs(norm - 1.0) > 1e-3) {
-    throw ApiError(422, "invalid_value", "must be a unit quaternion", q_path);
+    throw RobotProtocolError("invalid_value", "must be a unit quaternion", q_path);
   }
   // Yaw of the quaternion (planar robot: roll and pitch are ignored).
   const double yaw = std::atan2(2.0 * (qw * qz + qx * qy), 1.0 - 2.0 * (qy * qy + qz * qz));
   return {number_at(p, "x", p_path), number_at(p, "y", p_path), yaw};
 }
 
-RobotMessage parse_robot_message(std::string_view text) {
+RobotMessage read_robot_message(std::string_view text) {
   const json body = parse_text(text);
   const std::string op = op_of(body);
   if (op == "hello") return parse_hello(body);
@@ -235,14 +240,13 @@ RobotMessage parse_robot_message(std::string_view text) {
   if (op == "frame") return parse_frame(body);
   if (op == "navigate_feedback") return parse_navigation(body, false);
   if (op == "navigate_result") return parse_navigation(body, true);
-  throw ApiError(422, "unknown_op",
-                 "unknown op \"" + op +
-                     "\"; a robot sends hello, odometry, map, detection, frame, navigate_feedback, "
-                     "navigate_result",
-                 "op");
+  throw RobotProtocolError(
+      "unknown_op",
+      "unknown op \"" + op +
+          "\"; a robot sends hello, odometry, map, detection, frame, navigate_feedback, "
+          "navigate_result",
+      "op");
 }
-
-namespace {
 
 struct RobotJson {
   json operator()(const Hello& h) const {
@@ -321,12 +325,7 @@ struct ServiceJson {
   }
 };
 
-}  // namespace
-
-json to_json(const RobotMessage& message) { return std::visit(RobotJson{}, message); }
-json to_json(const ServiceMessage& message) { return std::visit(ServiceJson{}, message); }
-
-ServiceMessage parse_service_message(std::string_view text) {
+ServiceMessage read_service_message(std::string_view text) {
   const json body = parse_text(text);
   const std::string op = op_of(body);
   if (op == "welcome") {
@@ -342,7 +341,7 @@ ServiceMessage parse_service_message(std::string_view text) {
   if (op == "navigate_to_pose") {
     const json& pose = http::required(body, "pose", "");
     return NavigateToPose{goal_id(body),
-                          parse_ros_pose(http::required(pose, "pose", "pose"), "pose.pose")};
+                          read_ros_pose(http::required(pose, "pose", "pose"), "pose.pose")};
   }
   if (op == "cancel_goal") return CancelGoal{goal_id(body)};
   if (op == "stop") return Stop{};
@@ -358,7 +357,39 @@ ServiceMessage parse_service_message(std::string_view text) {
                      http::string_value(http::required(error, "message", "error"), "error.message"),
                      field ? http::string_value(*field, "error.field") : ""};
   }
-  throw ApiError(422, "unknown_op", "unknown op \"" + op + "\"", "op");
+  throw RobotProtocolError("unknown_op", "unknown op \"" + op + "\"", "op");
+}
+
+// Runs 'read', turning the shared JSON readers' http::ApiError (an HTTP status type) into
+// the link's own error with the same code, message and field.
+template <typename Read>
+auto translated(Read read) -> decltype(read()) {
+  try {
+    return read();
+  } catch (const http::ApiError& e) {
+    throw RobotProtocolError(e.code(), e.what(), e.field());
+  }
+}
+
+}  // namespace
+
+RobotProtocolError::RobotProtocolError(std::string code, const std::string& message,
+                                       std::string field)
+    : std::runtime_error(message), code_(std::move(code)), field_(std::move(field)) {}
+
+json to_json(const RobotMessage& message) { return std::visit(RobotJson{}, message); }
+json to_json(const ServiceMessage& message) { return std::visit(ServiceJson{}, message); }
+
+RobotMessage parse_robot_message(std::string_view text) {
+  return translated([text] { return read_robot_message(text); });
+}
+
+ServiceMessage parse_service_message(std::string_view text) {
+  return translated([text] { return read_service_message(text); });
+}
+
+Pose2 parse_ros_pose(const json& value, const std::string& path) {
+  return translated([&] { return read_ros_pose(value, path); });
 }
 
 }  // namespace vlpg::server::robot

@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <variant>
@@ -24,6 +25,22 @@ namespace vlpg::server::robot {
 
 inline constexpr int kProtocolVersion = 1;
 inline constexpr char kRobotLinkPath[] = "/api/v1/robot";
+
+// A frame the link's protocol does not allow: the reply {"op": "error", "error": {"code":
+// 'code', "message": what(), "field": 'field'}} says why ('field': the JSON path at fault,
+// empty for the whole frame). Codes: malformed_json, invalid_type, missing_field,
+// unknown_field, invalid_value, unknown_op.
+class RobotProtocolError : public std::runtime_error {
+ public:
+  RobotProtocolError(std::string code, const std::string& message, std::string field = "");
+
+  const std::string& code() const { return code_; }
+  const std::string& field() const { return field_; }
+
+ private:
+  std::string code_;
+  std::string field_;
+};
 
 // Robot -> service.
 struct Hello {  // {"op": "hello", "name", "protocol", "capabilities": ["cmd_vel", "goal_pose"]}
@@ -58,7 +75,7 @@ struct NavigationFeedback {  // {"op": "navigate_feedback" | "navigate_result", 
 using RobotMessage =
     std::variant<Hello, Odometry, MapUpdate, DetectionReport, Frame, NavigationFeedback>;
 
-// Parses one robot -> service frame. Throws http::ApiError naming the field at fault.
+// Parses one robot -> service frame. Throws RobotProtocolError naming the field at fault.
 RobotMessage parse_robot_message(std::string_view text);
 nlohmann::json to_json(const RobotMessage& message);
 
@@ -89,13 +106,14 @@ struct LinkError {  // {"op": "error", "error": {"code", "message", "field"}}
 using ServiceMessage = std::variant<Welcome, VelocityCommand, NavigateToPose, CancelGoal, Stop,
                                     DetectTarget, LinkError>;
 
-// Parses one service -> robot frame. Throws http::ApiError naming the field at fault.
+// Parses one service -> robot frame. Throws RobotProtocolError naming the field at fault.
 ServiceMessage parse_service_message(std::string_view text);
 nlohmann::json to_json(const ServiceMessage& message);
 
 // builtin_interfaces/Time and geometry_msgs/Pose (planar: z = 0, yaw only).
 nlohmann::json stamp_json(double stamp_s);
 nlohmann::json ros_pose_json(const Pose2& pose);
+// Throws RobotProtocolError naming 'path' (or a field under it).
 Pose2 parse_ros_pose(const nlohmann::json& value, const std::string& path);
 
 }  // namespace vlpg::server::robot

@@ -3,179 +3,109 @@
 #include <boost/asio/post.hpp>
 #include <utility>
 
-#include "server/cli/version.h"
-#include "server/http/api_error.h"
-
 namespace vlpg::server::robot {
 
-namespace beast = boost::beast;
-namespace websocket = beast::websocket;
+namespace websocket = boost::beast::websocket;
 namespace net = boost::asio;
 
+namespace {
+
+constexpr std::size_t kCmdVelSlot = 0;  // The one latest-only slot.
+
+std::string error_text(const LinkError& error) { return to_json(ServiceMessage{error}).dump(); }
+
+}  // namespace
+
 RobotSession::RobotSession(net::ip::tcp::socket&& socket, RobotLink& link, http::JsonLog& log,
-                           RobotSessionOptions options)
-    : ws_(std::move(socket)), link_(link), log_(log), options_(options) {
-  beast::error_code ec;
-  const auto endpoint = beast::get_lowest_layer(ws_).socket().remote_endpoint(ec);
-  if (!ec) peer_ = endpoint.address().to_string() + ":" + std::to_string(endpoint.port());
-}
+                           http::WsConnectionOptions options)
+    : link_(link), log_(log), connection_(std::move(socket), options, 1, *this) {}
 
 RobotSession::~RobotSession() { end(); }
 
-void RobotSession::run(beast::http::request<beast::http::string_body> request) {
-  websocket::stream_base::timeout timeout =
-      websocket::stream_base::timeout::suggested(beast::role_type::server);
-  timeout.idle_timeout = options_.idle_timeout;
-  timeout.keep_alive_pings = true;  // A quiet but live robot answers pings and stays.
-  ws_.set_option(timeout);
-  ws_.set_option(websocket::stream_base::decorator([](websocket::response_type& res) {
-    res.set(beast::http::field::server, std::string("vlpg-nav/") + version());
-  }));
-  ws_.read_message_max(options_.read_message_max_bytes);
-  ws_.async_accept(request,
-                   beast::bind_front_handler(&RobotSession::on_accept, shared_from_this()));
+void RobotSession::run(boost::beast::http::request<boost::beast::http::string_body> request) {
+  connection_.accept(shared_from_this(), std::move(request));
 }
 
-void RobotSession::on_accept(beast::error_code ec) {
-  if (ec) return;
-  open_ = true;
-  do_read();
-}
-
-void RobotSession::do_read() {
-  ws_.async_read(buffer_, beast::bind_front_handler(&RobotSession::on_read, shared_from_this()));
-}
-
-void RobotSession::on_read(beast::error_code ec, std::size_t) {
-  if (ec) {
-    // Closed by the robot, timed out, or a message over the limit (Beast fails it with 1009).
-    open_ = false;
-    end();
-    return;
-  }
-  const std::string text = beast::buffers_to_string(buffer_.data());
-  buffer_.consume(buffer_.size());
-  handle(text);
-  if (open_) do_read();
-}
-
-void RobotSession::handle(const std::string& text) {
+void RobotSession::on_text(std::string text) {
+  RobotMessage message;
   try {
-    RobotMessage message = parse_robot_message(text);
-    if (const Hello* hello = std::get_if<Hello>(&message)) {
-      if (session_)
-        throw http::ApiError(409, "already_greeted", "hello is the first message only", "op");
-      session_ = link_.attach(shared_from_this(), *hello);
-      if (!session_) {
-        log_.warn("robot refused: another robot is connected",
-                  {{"name", hello->name}, {"peer", peer_}});
-        on_send(to_json(ServiceMessage{LinkError{"robot_already_connected",
-                                                 "another robot is connected to this service", ""}})
-                    .dump(),
-                false);
-        do_close(kCloseRobotAlreadyConnected, "another robot is connected");
-        return;
-      }
-      log_.info("robot connected", {{"name", hello->name},
-                                    {"session", *session_},
-                                    {"peer", peer_},
-                                    {"cmd_vel", hello->capabilities.cmd_vel},
-                                    {"goal_pose", hello->capabilities.goal_pose}});
-      on_send(to_json(ServiceMessage{Welcome{*session_, 0.1}}).dump(), false);
-      return;
-    }
-    if (!session_) {
-      on_send(
-          to_json(ServiceMessage{LinkError{"hello_first", "the first message must be hello", "op"}})
-              .dump(),
-          false);
-      do_close(kCloseProtocolError, "the first message must be hello");
-      return;
-    }
-    link_.receive(this, std::move(message));
-  } catch (const http::ApiError& e) {
-    link_.count_invalid();
-    on_send(to_json(ServiceMessage{LinkError{e.code(), e.what(), e.field()}}).dump(), false);
+    message = parse_robot_message(text);
+  } catch (const RobotProtocolError& e) {
+    return refuse(e);
   }
+  if (const Hello* hello = std::get_if<Hello>(&message)) {
+    if (session_) {
+      return refuse(RobotProtocolError("already_greeted", "hello is the first message only", "op"));
+    }
+    return greet(*hello);
+  }
+  if (!session_) {
+    return close_with(LinkError{"hello_first", "the first message must be hello", "op"},
+                      kCloseProtocolError, "the first message must be hello");
+  }
+  link_.receive(this, std::move(message));
+}
+
+void RobotSession::on_binary(std::string) {
+  refuse(RobotProtocolError("malformed_json", "the robot link carries JSON text frames only"));
+}
+
+void RobotSession::refuse(const RobotProtocolError& error) {
+  link_.count_invalid();
+  const LinkError reply{error.code(), error.what(), error.field()};
+  if (!session_) {
+    // Not a robot that speaks the link (README "Robot link"): nothing to go on with.
+    return close_with(reply, kCloseProtocolError, "the first message must be hello");
+  }
+  on_send(error_text(reply), false);
+}
+
+void RobotSession::greet(const Hello& hello) {
+  session_ = link_.attach(shared_from_this(), hello);
+  if (!session_) {
+    log_.warn("robot refused: another robot is connected",
+              {{"name", hello.name}, {"peer", connection_.peer()}});
+    return close_with(
+        LinkError{"robot_already_connected", "another robot is connected to this service", ""},
+        kCloseRobotAlreadyConnected, "another robot is connected");
+  }
+  log_.info("robot connected", {{"name", hello.name},
+                                {"session", *session_},
+                                {"peer", connection_.peer()},
+                                {"cmd_vel", hello.capabilities.cmd_vel},
+                                {"goal_pose", hello.capabilities.goal_pose}});
+  on_send(to_json(ServiceMessage{Welcome{*session_, 0.1}}).dump(), false);
 }
 
 void RobotSession::send(std::string message, bool latest_only) {
-  net::post(ws_.get_executor(),
-            beast::bind_front_handler(&RobotSession::on_send, shared_from_this(),
-                                      std::move(message), latest_only));
+  net::post(connection_.get_executor(),
+            [self = shared_from_this(), message = std::move(message), latest_only]() mutable {
+              self->on_send(std::move(message), latest_only);
+            });
 }
 
 void RobotSession::close(std::uint16_t code, std::string reason) {
-  net::post(ws_.get_executor(),
+  net::post(connection_.get_executor(),
             [self = shared_from_this(), code, reason = std::move(reason)]() mutable {
-              self->do_close(code, std::move(reason));
+              self->end();  // The link stops using this connection before the close handshake.
+              self->connection_.close(code, std::move(reason));
             });
 }
 
 void RobotSession::on_send(std::string message, bool latest_only) {
-  if (!open_) return;
   if (latest_only) {
-    latest_cmd_vel_ = std::move(message);
-  } else {
-    if (queue_.size() >= options_.send_queue_limit) {
-      log_.warn("robot too far behind; closing", {{"peer", peer_}});
-      do_close(static_cast<std::uint16_t>(websocket::close_code::policy_error), "too far behind");
-      return;
-    }
-    queue_.push_back(std::move(message));
-  }
-  if (!writing_) do_write();
-}
-
-void RobotSession::do_write() {
-  if (latest_cmd_vel_) {
-    in_flight_ = std::move(*latest_cmd_vel_);
-    latest_cmd_vel_.reset();
-  } else if (!queue_.empty()) {
-    in_flight_ = std::move(queue_.front());
-    queue_.pop_front();
-  } else {
-    return;
-  }
-  writing_ = true;
-  ws_.text(true);
-  ws_.async_write(net::buffer(in_flight_),
-                  beast::bind_front_handler(&RobotSession::on_write, shared_from_this()));
-}
-
-void RobotSession::on_write(beast::error_code ec, std::size_t) {
-  writing_ = false;
-  if (ec) {
-    open_ = false;
-    queue_.clear();
-    latest_cmd_vel_.reset();
+    connection_.send_latest(kCmdVelSlot, http::text_frame(std::move(message)));
+  } else if (!connection_.send(http::text_frame(std::move(message)))) {
+    log_.warn("robot too far behind; closing", {{"peer", connection_.peer()}});
     end();
-    return;
+    connection_.close(static_cast<std::uint16_t>(websocket::close_code::policy_error),
+                      "too far behind");
   }
-  if (close_after_write_) {
-    close_after_write_ = false;
-    ws_.async_close(
-        websocket::close_reason(static_cast<websocket::close_code>(close_code_), close_reason_),
-        [self = shared_from_this()](beast::error_code) { self->end(); });
-    return;
-  }
-  if (open_) do_write();
 }
 
-void RobotSession::do_close(std::uint16_t code, std::string reason) {
-  if (!open_) return;
-  open_ = false;
-  end();  // The link stops using this connection before the close handshake.
-  queue_.clear();
-  latest_cmd_vel_.reset();
-  if (writing_) {
-    close_after_write_ = true;
-    close_code_ = code;
-    close_reason_ = std::move(reason);
-    return;
-  }
-  ws_.async_close(websocket::close_reason(static_cast<websocket::close_code>(code), reason),
-                  [self = shared_from_this()](beast::error_code) {});
+void RobotSession::close_with(const LinkError& error, std::uint16_t code, std::string reason) {
+  end();
+  connection_.close(code, std::move(reason), http::text_frame(error_text(error)));
 }
 
 void RobotSession::end() {
@@ -183,7 +113,7 @@ void RobotSession::end() {
   ended_ = true;
   if (session_) {
     link_.detach(this);
-    log_.info("robot disconnected", {{"session", *session_}, {"peer", peer_}});
+    log_.info("robot disconnected", {{"session", *session_}, {"peer", connection_.peer()}});
   }
 }
 

@@ -1,69 +1,68 @@
 #ifndef VLPG_SERVER_ROBOT_ROBOT_SESSION_H_
 #define VLPG_SERVER_ROBOT_ROBOT_SESSION_H_
 
-#include <boost/beast/core.hpp>
+#include <boost/asio/ip/tcp.hpp>
 #include <boost/beast/http.hpp>
-#include <boost/beast/websocket.hpp>
 #include <chrono>
 #include <cstdint>
-#include <deque>
 #include <memory>
 #include <optional>
 #include <string>
 
 #include "server/http/json_log.h"
+#include "server/http/ws_connection.h"
 #include "server/robot/robot_link.h"
 
 namespace vlpg::server::robot {
 
-struct RobotSessionOptions {
-  std::size_t read_message_max_bytes = 4 << 20;  // Largest robot message (a map, a JPEG), bytes.
-  std::chrono::seconds idle_timeout{5};  // No traffic (pings included) for this long: gone, s.
-  std::size_t send_queue_limit = 256;    // Unsent messages to the robot; one more closes.
-};
+// The robot link's transport: a larger message limit (a map, a JPEG) and a short idle timeout
+// with pings (a quiet but live robot answers them and stays; a vanished one is gone in 5 s).
+inline http::WsConnectionOptions robot_connection_options() {
+  http::WsConnectionOptions o;
+  o.read_message_max_bytes = 4 << 20;
+  o.idle_timeout = std::chrono::seconds(5);
+  o.keep_alive_pings = true;
+  o.send_queue_limit = 256;  // Unsent messages to the robot; one more closes with 1008.
+  return o;
+}
 
-// One robot connection (the Beast chat-multi websocket_session shape): runs on its socket's
-// strand, one write in flight, a bounded queue in which a newer cmd_vel replaces an unsent one.
-// The first message must be "hello"; the session then feeds the RobotLink until it closes.
-// Invalid messages get {"op": "error", ...} and change nothing.
-class RobotSession : public RobotConnection, public std::enable_shared_from_this<RobotSession> {
+// One robot connection: the link's protocol over a WsConnection (transport, limits, outbox;
+// a newer cmd_vel replaces an unsent one). The first message must be a valid "hello" (else an
+// error and close 4002); the session then feeds the RobotLink until it closes. Later invalid
+// messages get {"op": "error", ...} and change nothing.
+class RobotSession : public RobotConnection,
+                     public std::enable_shared_from_this<RobotSession>,
+                     private http::WsHandler {
  public:
   RobotSession(boost::asio::ip::tcp::socket&& socket, RobotLink& link, http::JsonLog& log,
-               RobotSessionOptions options);
+               http::WsConnectionOptions options);
   ~RobotSession() override;
 
   // Completes the upgrade 'request' and starts reading.
   void run(boost::beast::http::request<boost::beast::http::string_body> request);
 
+  // RobotConnection; thread-safe.
   void send(std::string message, bool latest_only) override;
   void close(std::uint16_t code, std::string reason) override;
 
  private:
-  void on_accept(boost::beast::error_code ec);
-  void do_read();
-  void on_read(boost::beast::error_code ec, std::size_t bytes);
-  void handle(const std::string& text);
+  // http::WsHandler.
+  void on_open() override {}
+  void on_text(std::string text) override;
+  void on_binary(std::string data) override;
+  void on_closed() override { end(); }
+
+  void greet(const Hello& hello);
+  void refuse(const RobotProtocolError& error);
   void on_send(std::string message, bool latest_only);
-  void do_write();
-  void on_write(boost::beast::error_code ec, std::size_t bytes);
-  void do_close(std::uint16_t code, std::string reason);
+  // Sends 'error' and closes with 'code' after it.
+  void close_with(const LinkError& error, std::uint16_t code, std::string reason);
   void end();
 
-  boost::beast::websocket::stream<boost::beast::tcp_stream> ws_;
-  boost::beast::flat_buffer buffer_;
   RobotLink& link_;
   http::JsonLog& log_;
-  RobotSessionOptions options_;
+  http::WsConnection connection_;
   std::optional<std::uint64_t> session_;  // Set by hello.
-  std::string peer_;
-  std::deque<std::string> queue_;
-  std::optional<std::string> latest_cmd_vel_;  // Sent before the queue's head.
-  std::string in_flight_;
-  bool open_ = false;
-  bool writing_ = false;
-  bool close_after_write_ = false;
-  std::uint16_t close_code_ = 0;
-  std::string close_reason_;
   bool ended_ = false;
 };
 

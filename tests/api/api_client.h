@@ -171,7 +171,14 @@ class StreamClient {
   }
 
   void send(const nlohmann::json& message) { send_text(message.dump()); }
-  void send_text(const std::string& text) { ws_.write(net::buffer(text)); }
+  void send_text(const std::string& text) {
+    ws_.text(true);
+    ws_.write(net::buffer(text));
+  }
+  void send_binary(const std::string& data) {
+    ws_.binary(true);
+    ws_.write(net::buffer(data));
+  }
 
   // Subscribes to 'topics' and waits for the acknowledgement.
   nlohmann::json subscribe(const std::vector<std::string>& topics) {

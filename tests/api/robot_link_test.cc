@@ -231,5 +231,41 @@ TEST_F(RobotLinkTest, ASecondRobotIsRefusedAndBadMessagesGetErrors) {
   EXPECT_TRUE(ready(status)) << status.dump();
 }
 
+// Issue 14.6: whatever the first message is, if it is not a valid hello the robot gets the
+// error and the close 4002 the README promises; a robot that then says hello is served.
+TEST_F(RobotLinkTest, AFirstMessageThatIsNotAValidHelloGetsItsErrorAndClose4002) {
+  ServerProcess server(config());
+  ApiClient client(server.port(), kToken);
+  const auto expect_refused = [&server](const auto& send, const std::string& code) {
+    StreamClient robot(server.port(), 0, "/api/v1/robot", kToken);
+    send(robot);
+    const auto reply = robot.read(milliseconds(5000));
+    ASSERT_TRUE(reply) << code;
+    EXPECT_EQ((*reply)["op"], "error") << reply->dump();
+    EXPECT_EQ((*reply)["error"]["code"], code) << reply->dump();
+    EXPECT_FALSE(robot.read(milliseconds(5000)));
+    EXPECT_EQ(robot.close_code(), 4002) << code;
+  };
+  expect_refused([](StreamClient& r) { r.send_text("garbage, not JSON"); }, "malformed_json");
+  expect_refused([](StreamClient& r) { r.send_binary(std::string("\x00\xff\x01", 3)); },
+                 "malformed_json");
+  json nameless = hello("");
+  expect_refused([&nameless](StreamClient& r) { r.send(nameless); }, "invalid_value");
+  json status = client.get("/api/v1/robot").json();
+  EXPECT_FALSE(status["connected"].get<bool>());
+  EXPECT_EQ(status["invalid_messages"], 3) << status.dump();
+
+  StreamClient robot(server.port(), 0, "/api/v1/robot", kToken);
+  robot.send(hello("after"));
+  EXPECT_EQ(robot.read(milliseconds(5000)).value()["op"], "welcome");
+  robot.send_binary("{}");  // After hello: an error, and the link stays up.
+  auto reply = robot.read(milliseconds(5000));
+  while (reply && (*reply)["op"] != "error") reply = robot.read(milliseconds(5000));
+  ASSERT_TRUE(reply);
+  EXPECT_EQ((*reply)["error"]["code"], "malformed_json");
+  robot.send(odometry(1.0));
+  EXPECT_TRUE(ready(wait_robot(client, ready, seconds(5))));
+}
+
 }  // namespace
 }  // namespace vlpg::testing

@@ -166,5 +166,50 @@ TEST_F(FoxgloveSessionTest, AMalformedMessageGetsAStatusErrorAndTheSessionGoesOn
   EXPECT_EQ(map.payload["column_count"], 8);
 }
 
+// Issue 14.4: one message naming 1100 unknown channels gets one status, not 1100 (which
+// overflowed the reply queue and closed a client that reads promptly with 1008).
+TEST_F(FoxgloveSessionTest, OneBadMessageGetsOneStatusHoweverManyEntriesItRefuses) {
+  Client client(port_, 65536);
+  client.read();
+  client.read();
+  // The next text frame, past any Message Data.
+  const auto next_status = [&client] {
+    Client::Frame f = client.read();
+    while (f.binary) f = client.read();
+    return f.text;
+  };
+  json subscriptions = json::array();
+  for (int i = 0; i < 1100; ++i) subscriptions.push_back({{"id", i}, {"channelId", 1000 + i}});
+  subscriptions.push_back({{"id", 5000}, {"channelId", channel_id(Channel::kMap)}});
+  client.send({{"op", "subscribe"}, {"subscriptions", subscriptions}});
+  json status = next_status();
+  EXPECT_EQ(status["op"], "status");
+  EXPECT_EQ(status["level"], 2);
+  const std::string message = status["message"];
+  EXPECT_EQ(message.rfind("subscribe: 1100 of 1101 entries refused: no channel 1000; no channel "
+                          "1001;",
+                          0),
+            0u)
+      << message;
+  EXPECT_NE(message.find("; and 1092 more"), std::string::npos) << message;
+
+  json ids = json::array();
+  for (int i = 0; i < 1100; ++i) ids.push_back(100000 + i);
+  client.send({{"op", "unsubscribe"}, {"subscriptionIds", ids}});
+  status = next_status();
+  EXPECT_EQ(status["message"].get<std::string>().rfind("unsubscribe: 1100 of 1100 entries", 0), 0u)
+      << status.dump();
+  // One bad entry reads as before; and it is the next status, so no others were queued.
+  client.send({{"op", "unsubscribe"}, {"subscriptionIds", {424242}}});
+  EXPECT_EQ(next_status()["message"], "unsubscribe: no subscription 424242");
+  // Still subscribed to the map, which the bad entries did not disturb.
+  client.send({{"op", "unsubscribe"}, {"subscriptionIds", {5000}}});
+  client.send({{"op", "subscribe"},
+               {"subscriptions", {{{"id", 6000}, {"channelId", channel_id(Channel::kMap)}}}}});
+  const Client::Frame map = client.read();
+  ASSERT_TRUE(map.binary);
+  EXPECT_EQ(map.subscription, 6000u);
+}
+
 }  // namespace
 }  // namespace vlpg::server::foxglove

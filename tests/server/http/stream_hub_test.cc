@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "server/http/http_server.h"
+#include "server/http/ws_connection.h"
 #include "tests/api/api_client.h"
 
 namespace vlpg::server::http {
@@ -101,6 +102,30 @@ TEST_F(StreamHubTest, AClientTooFarBehindOnEventsIsClosedWith4008) {
   EXPECT_GT(expected, 1u);
   EXPECT_EQ(slow.close_code(), kCloseTooFarBehind);
   wait_for_clients(0);
+}
+
+// Issue 14.5: closed with 4008, a client that does not read must not stay connected (and
+// counted in vlpg_ws_clients) until the idle timeout, its close frame stuck behind the unsent
+// data: the socket stops after the close grace.
+TEST_F(StreamHubTest, AClientClosedWith4008ThatDoesNotReadIsGoneAfterTheGrace) {
+  start(64);
+  testing::StreamClient stalled(port_, 4096);
+  ASSERT_EQ(stalled.subscribe({"events"})["type"], "subscribed");
+  wait_for_clients(1);
+  const std::string padding(4096, 'x');
+  for (std::uint64_t seq = 1; seq <= 20000 && hub_->closed_too_far_behind() == 0; ++seq) {
+    hub_->publish(StreamTopic::kEvents, seq, json{{"pad", padding}});
+    std::this_thread::sleep_for(std::chrono::microseconds(100));
+  }
+  ASSERT_EQ(hub_->closed_too_far_behind(), 1u);
+  const auto closed_at = std::chrono::steady_clock::now();
+  const auto waited = [&closed_at] { return std::chrono::steady_clock::now() - closed_at; };
+  // The client reads nothing more; the service's idle timeout is 60 s.
+  while (hub_->clients() != 0 && waited() < std::chrono::seconds(20)) {
+    std::this_thread::sleep_for(milliseconds(10));
+  }
+  EXPECT_EQ(hub_->clients(), 0u);
+  EXPECT_LT(waited(), WsConnectionOptions{}.close_grace + std::chrono::seconds(2));
 }
 
 TEST_F(StreamHubTest, LatestOnlyTopicsKeepOneMessagePerTopicForASlowClient) {

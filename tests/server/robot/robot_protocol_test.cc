@@ -4,8 +4,6 @@
 
 #include <cmath>
 
-#include "server/http/api_error.h"
-
 namespace vlpg::server::robot {
 namespace {
 
@@ -28,7 +26,7 @@ T round_trip_service(const ServiceMessage& m) {
 std::string error_field(const std::string& text) {
   try {
     parse_robot_message(text);
-  } catch (const http::ApiError& e) {
+  } catch (const RobotProtocolError& e) {  // The link's own error, not an HTTP status type.
     return e.code() + " " + e.field();
   }
   return "accepted";
@@ -130,6 +128,19 @@ TEST(RobotProtocolTest, BadMessagesNameTheField) {
   json frame = to_json(RobotMessage{Frame{1, "abcd"}});
   frame["format"] = "png";
   EXPECT_EQ(error_field(frame.dump()), "invalid_value format");
+}
+
+TEST(RobotProtocolTest, EveryParserThrowsTheLinksOwnError) {
+  // The shared JSON readers' errors come out as RobotProtocolError with their code and field.
+  try {
+    parse_service_message(json{{"op", 1}}.dump());
+    ADD_FAILURE() << "accepted";
+  } catch (const RobotProtocolError& e) {
+    EXPECT_EQ(e.code(), "invalid_type");
+    EXPECT_EQ(e.field(), "op");
+  }
+  EXPECT_THROW(parse_ros_pose(json::object(), "pose"), RobotProtocolError);
+  EXPECT_THROW(parse_service_message("{\"op\": \"teleport\"}"), RobotProtocolError);
 }
 
 }  // namespace
