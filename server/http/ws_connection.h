@@ -20,8 +20,9 @@ namespace vlpg::server::http {
 struct WsConnectionOptions {
   std::size_t read_message_max_bytes = 64 * 1024;  // Largest peer message (larger: 1009), bytes.
   std::chrono::seconds idle_timeout{60};           // Nothing received for this long closes, s.
-  // Ping the peer after idle_timeout / 2 of silence, so a quiet peer that answers stays.
-  bool keep_alive_pings = false;
+  // Ping the peer after idle_timeout / 2 of silence, so a quiet peer that answers stays (a
+  // Foxglove viewer or dashboard that only watches); Beast's server default, as before.
+  bool keep_alive_pings = true;
   // After close() the socket is stopped (reset) this long later if the close handshake has
   // not finished: a peer that stopped reading would otherwise hold it until idle_timeout,
   // with the close frame stuck behind its unsent data, ms.

@@ -16,12 +16,11 @@
 namespace vlpg::server::robot {
 
 // The robot link's transport: a larger message limit (a map, a JPEG) and a short idle timeout
-// with pings (a quiet but live robot answers them and stays; a vanished one is gone in 5 s).
+// (with the pings, a quiet but live robot answers them and stays; a vanished one is gone in 5 s).
 inline http::WsConnectionOptions robot_connection_options() {
   http::WsConnectionOptions o;
   o.read_message_max_bytes = 4 << 20;
   o.idle_timeout = std::chrono::seconds(5);
-  o.keep_alive_pings = true;
   o.send_queue_limit = 256;  // Unsent messages to the robot; one more closes with 1008.
   return o;
 }

@@ -129,6 +129,19 @@ TEST_F(WsConnectionTest, SendRefusesOneFrameOverTheQueueLimit) {
   EXPECT_EQ(client->texts, (std::vector<std::string>{"1", "2", "3"}));
 }
 
+// A viewer that only watches sends nothing: the pings keep it (Beast's server default, which
+// the endpoints had before this class), while a peer that stops answering is timed out.
+TEST_F(WsConnectionTest, AQuietPeerThatAnswersPingsStays) {
+  WsConnectionOptions options;
+  options.idle_timeout = std::chrono::seconds(1);
+  serve(options);
+  const auto client = connect_client({});  // Reads (so answers pings), never sends.
+  ASSERT_TRUE(run_until([&] { return client->opened && server_ && server_->opened; }));
+  run_until([] { return false; }, milliseconds(2500));
+  EXPECT_FALSE(server_->closed);
+  EXPECT_TRUE(server_->connection.open());
+}
+
 // Issue 14.5: a peer that stopped reading must not keep the connection after close() until
 // the idle timeout, with the close frame stuck behind the unsent data.
 TEST_F(WsConnectionTest, AClosedPeerThatDoesNotReadIsStoppedAfterTheGrace) {
