@@ -8,8 +8,8 @@
 #include "core/graph/graph_error.h"
 #include "db/db_error.h"
 #include "db/embedding_blob.h"
-#include "db/migrations.h"
 #include "db/node_validation.h"
+#include "db/store_file.h"
 #include "db/transaction.h"
 
 namespace vlpg {
@@ -19,16 +19,6 @@ std::string graph_name(GraphId graph) { return "graph " + std::to_string(graph.v
 
 std::string node_name(GraphId graph, NodeId node) {
   return graph_name(graph) + " node " + std::to_string(node);
-}
-
-void create_parent_folders(const std::filesystem::path& path) {
-  const std::filesystem::path parent = path.parent_path();
-  if (parent.empty()) return;
-  std::error_code error;
-  std::filesystem::create_directories(parent, error);
-  if (error) {
-    throw DbError(DbErrorCode::kIo, "cannot create " + parent.string() + ": " + error.message());
-  }
 }
 
 }  // namespace
@@ -45,15 +35,7 @@ void GraphStoreOptions::validate() const {
 }
 
 GraphStore GraphStore::open(const std::filesystem::path& path, const GraphStoreOptions& options) {
-  options.validate();
-  create_parent_folders(path);
-  DatabaseOptions db_options;
-  db_options.busy_timeout_ms = options.busy_timeout_ms;
-  db_options.mmap_size_bytes = options.mmap_size_bytes;
-  db_options.log_open = options.log_open;
-  Database db(path, db_options);
-  migrate(db);
-  return GraphStore(std::move(db));
+  return GraphStore(std::make_unique<Database>(open_writer(path, options)));
 }
 
 void GraphStore::register_encoder(std::string_view id, int dim, std::string_view description) {
@@ -61,12 +43,12 @@ void GraphStore::register_encoder(std::string_view id, int dim, std::string_view
     throw DbError(DbErrorCode::kWrongDim,
                   "encoder '" + std::string(id) + "': dim must be > 0, got " + std::to_string(dim));
   }
-  Transaction transaction(db_);
-  Statement insert = db_.prepare(
+  Transaction transaction(*db_);
+  Statement insert = db_->prepare(
       "INSERT INTO encoders(id, dim, description) VALUES (?1, ?2, ?3) ON CONFLICT(id) DO NOTHING");
   insert.bind(1, id).bind(2, dim).bind(3, description).run();
-  if (db_.changes() == 0) {
-    Statement query = db_.prepare("SELECT dim FROM encoders WHERE id = ?1");
+  if (db_->changes() == 0) {
+    Statement query = db_->prepare("SELECT dim FROM encoders WHERE id = ?1");
     query.bind(1, id).step();
     const std::int64_t registered = query.column_int64(0);
     if (registered != dim) {
@@ -79,11 +61,11 @@ void GraphStore::register_encoder(std::string_view id, int dim, std::string_view
 }
 
 SiteId GraphStore::ensure_site(std::string_view name) {
-  Transaction transaction(db_);
+  Transaction transaction(*db_);
   Statement insert =
-      db_.prepare("INSERT INTO sites(name) VALUES (?1) ON CONFLICT(name) DO NOTHING");
+      db_->prepare("INSERT INTO sites(name) VALUES (?1) ON CONFLICT(name) DO NOTHING");
   insert.bind(1, name).run();
-  Statement query = db_.prepare("SELECT id FROM sites WHERE name = ?1");
+  Statement query = db_->prepare("SELECT id FROM sites WHERE name = ?1");
   query.bind(1, name).step();
   const SiteId site{query.column_int64(0)};
   transaction.commit();
@@ -91,22 +73,22 @@ SiteId GraphStore::ensure_site(std::string_view name) {
 }
 
 GraphId GraphStore::ensure_graph(SiteId site, std::string_view encoder_id) {
-  Transaction transaction(db_);
-  Statement encoder = db_.prepare("SELECT dim FROM encoders WHERE id = ?1");
+  Transaction transaction(*db_);
+  Statement encoder = db_->prepare("SELECT dim FROM encoders WHERE id = ?1");
   if (!encoder.bind(1, encoder_id).step()) {
     throw DbError(DbErrorCode::kUnknownEncoder,
                   "encoder '" + std::string(encoder_id) + "' is not registered");
   }
   const std::int64_t dim = encoder.column_int64(0);
-  Statement site_row = db_.prepare("SELECT 1 FROM sites WHERE id = ?1");
+  Statement site_row = db_->prepare("SELECT 1 FROM sites WHERE id = ?1");
   if (!site_row.bind(1, site.value).step()) {
     throw DbError(DbErrorCode::kUnknownSite, "no site " + std::to_string(site.value));
   }
-  Statement insert = db_.prepare(
+  Statement insert = db_->prepare(
       "INSERT INTO graphs(site_id, encoder_id, dim) VALUES (?1, ?2, ?3) "
       "ON CONFLICT(site_id, encoder_id) DO NOTHING");
   insert.bind(1, site.value).bind(2, encoder_id).bind(3, dim).run();
-  Statement query = db_.prepare("SELECT id FROM graphs WHERE site_id = ?1 AND encoder_id = ?2");
+  Statement query = db_->prepare("SELECT id FROM graphs WHERE site_id = ?1 AND encoder_id = ?2");
   query.bind(1, site.value).bind(2, encoder_id).step();
   const GraphId graph{query.column_int64(0)};
   transaction.commit();
@@ -115,7 +97,7 @@ GraphId GraphStore::ensure_graph(SiteId site, std::string_view encoder_id) {
 
 GraphInfo GraphStore::graph_info(GraphId graph) {
   if (const auto it = graphs_.find(graph.value); it != graphs_.end()) return it->second;
-  Statement query = db_.prepare("SELECT site_id, encoder_id, dim FROM graphs WHERE id = ?1");
+  Statement query = db_->prepare("SELECT site_id, encoder_id, dim FROM graphs WHERE id = ?1");
   if (!query.bind(1, graph.value).step()) {
     throw DbError(DbErrorCode::kUnknownGraph, "no " + graph_name(graph));
   }
@@ -127,7 +109,7 @@ GraphInfo GraphStore::graph_info(GraphId graph) {
 
 std::vector<GraphInfo> GraphStore::graphs_of_site(SiteId site) {
   Statement query =
-      db_.prepare("SELECT id, encoder_id, dim FROM graphs WHERE site_id = ?1 ORDER BY id");
+      db_->prepare("SELECT id, encoder_id, dim FROM graphs WHERE site_id = ?1 ORDER BY id");
   query.bind(1, site.value);
   std::vector<GraphInfo> out;
   while (query.step()) {
@@ -146,26 +128,26 @@ void GraphStore::insert_nodes(GraphId graph, std::span<const NodeWrite> batch) {
   const GraphInfo info = graph_info(graph);
   // Everything is checked before the transaction starts, so a bad row writes nothing.
   for (const NodeWrite& write : batch) check_node(write.node, write.embedding, info.dim);
-  Transaction transaction(db_);
+  Transaction transaction(*db_);
   insert_node_rows(info, batch);
   bump_revision(graph);
   transaction.commit();
 }
 
 void GraphStore::bump_revision(GraphId graph) {
-  Statement update = db_.prepare("UPDATE graphs SET revision = revision + 1 WHERE id = ?1");
+  Statement update = db_->prepare("UPDATE graphs SET revision = revision + 1 WHERE id = ?1");
   update.bind(1, graph.value).run();
 }
 
 std::int64_t GraphStore::revision(GraphId graph) {
   graph_info(graph);
-  Statement query = db_.prepare("SELECT revision FROM graphs WHERE id = ?1");
+  Statement query = db_->prepare("SELECT revision FROM graphs WHERE id = ?1");
   query.bind(1, graph.value).step();
   return query.column_int64(0);
 }
 
 void GraphStore::insert_node_rows(const GraphInfo& info, std::span<const NodeWrite> batch) {
-  Statement insert = db_.prepare(
+  Statement insert = db_->prepare(
       "INSERT INTO nodes(graph_id, node_id, stamp, x, y, theta, encoder_id, dim, embedding) "
       "VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9) ON CONFLICT(graph_id, node_id) DO NOTHING");
   std::vector<std::byte> scratch;
@@ -176,7 +158,7 @@ void GraphStore::insert_node_rows(const GraphInfo& info, std::span<const NodeWri
     insert.bind(7, info.encoder_id).bind(8, info.dim);
     insert.bind_blob(9, encode_embedding(write.embedding, scratch));
     insert.run();
-    if (db_.changes() == 0) {
+    if (db_->changes() == 0) {
       throw DbError(DbErrorCode::kDuplicateNode, node_name(info.id, node.id) + " already exists");
     }
     insert.reset();
@@ -184,7 +166,7 @@ void GraphStore::insert_node_rows(const GraphInfo& info, std::span<const NodeWri
 }
 
 bool GraphStore::node_exists(GraphId graph, NodeId node) {
-  Statement query = db_.prepare("SELECT 1 FROM nodes WHERE graph_id = ?1 AND node_id = ?2");
+  Statement query = db_->prepare("SELECT 1 FROM nodes WHERE graph_id = ?1 AND node_id = ?2");
   return query.bind(1, graph.value).bind(2, node).step();
 }
 
@@ -198,8 +180,8 @@ void GraphStore::insert_edges(GraphId graph, std::span<const Edge> edges) {
     check_finite_pose(edge.relative,
                       "edge " + std::to_string(edge.from) + " -> " + std::to_string(edge.to));
   }
-  Transaction transaction(db_);
-  Statement insert = db_.prepare(
+  Transaction transaction(*db_);
+  Statement insert = db_->prepare(
       "INSERT INTO edges(graph_id, from_id, to_id, dx, dy, dtheta) "
       "VALUES (?1, ?2, ?3, ?4, ?5, ?6)");
   for (const Edge& edge : edges) {
@@ -220,13 +202,13 @@ void GraphStore::insert_edges(GraphId graph, std::span<const Edge> edges) {
 void GraphStore::update_poses(GraphId graph, std::span<const std::pair<NodeId, Pose2>> poses) {
   graph_info(graph);
   for (const auto& [node, pose] : poses) check_finite_pose(pose, node_name(graph, node));
-  Transaction transaction(db_);
-  Statement update = db_.prepare(
+  Transaction transaction(*db_);
+  Statement update = db_->prepare(
       "UPDATE nodes SET x = ?3, y = ?4, theta = ?5 WHERE graph_id = ?1 AND node_id = ?2");
   for (const auto& [node, pose] : poses) {
     update.bind(1, graph.value).bind(2, node).bind(3, pose.x).bind(4, pose.y).bind(5, pose.theta);
     update.run();
-    if (db_.changes() == 0) {
+    if (db_->changes() == 0) {
       throw DbError(DbErrorCode::kUnknownNode,
                     "pose update for unknown " + node_name(graph, node) + "; nothing changed");
     }
@@ -238,11 +220,11 @@ void GraphStore::update_poses(GraphId graph, std::span<const std::pair<NodeId, P
 
 void GraphStore::retire_node(GraphId graph, NodeId node) {
   graph_info(graph);
-  Transaction transaction(db_);
+  Transaction transaction(*db_);
   Statement update =
-      db_.prepare("UPDATE nodes SET retired = 1 WHERE graph_id = ?1 AND node_id = ?2");
+      db_->prepare("UPDATE nodes SET retired = 1 WHERE graph_id = ?1 AND node_id = ?2");
   update.bind(1, graph.value).bind(2, node).run();
-  if (db_.changes() == 0) {
+  if (db_->changes() == 0) {
     throw DbError(DbErrorCode::kUnknownNode, "cannot retire unknown " + node_name(graph, node));
   }
   bump_revision(graph);
@@ -251,10 +233,10 @@ void GraphStore::retire_node(GraphId graph, NodeId node) {
 
 void GraphStore::delete_node(GraphId graph, NodeId node) {
   graph_info(graph);
-  Transaction transaction(db_);
-  Statement remove = db_.prepare("DELETE FROM nodes WHERE graph_id = ?1 AND node_id = ?2");
+  Transaction transaction(*db_);
+  Statement remove = db_->prepare("DELETE FROM nodes WHERE graph_id = ?1 AND node_id = ?2");
   remove.bind(1, graph.value).bind(2, node).run();
-  if (db_.changes() == 0) {
+  if (db_->changes() == 0) {
     throw DbError(DbErrorCode::kUnknownNode, "cannot delete unknown " + node_name(graph, node));
   }
   bump_revision(graph);
@@ -263,14 +245,14 @@ void GraphStore::delete_node(GraphId graph, NodeId node) {
 
 std::int64_t GraphStore::node_count(GraphId graph) {
   graph_info(graph);
-  Statement query = db_.prepare("SELECT COUNT(*) FROM nodes WHERE graph_id = ?1 AND retired = 0");
+  Statement query = db_->prepare("SELECT COUNT(*) FROM nodes WHERE graph_id = ?1 AND retired = 0");
   query.bind(1, graph.value).step();
   return query.column_int64(0);
 }
 
 std::optional<StoredNode> GraphStore::load_node(GraphId graph, NodeId node) {
   const GraphInfo info = graph_info(graph);
-  Statement query = db_.prepare(
+  Statement query = db_->prepare(
       "SELECT stamp, x, y, theta, embedding, retired FROM nodes "
       "WHERE graph_id = ?1 AND node_id = ?2");
   if (!query.bind(1, graph.value).bind(2, node).step()) return std::nullopt;
@@ -298,7 +280,7 @@ PoseGraph GraphStore::load_graph(GraphId graph, const PoseGraphOptions& options)
   PoseGraph loaded(options);
   loaded.reserve(static_cast<std::size_t>(node_count(graph)));
   // One pass over the primary-key index; each blob is decoded into 'row' and appended.
-  Statement nodes = db_.prepare(
+  Statement nodes = db_->prepare(
       "SELECT node_id, stamp, x, y, theta, embedding FROM nodes "
       "WHERE graph_id = ?1 AND retired = 0 ORDER BY node_id");
   nodes.bind(1, graph.value);
@@ -315,7 +297,7 @@ PoseGraph GraphStore::load_graph(GraphId graph, const PoseGraphOptions& options)
       throw DbError(error.code(), node_name(graph, id) + ": " + error.what());
     }
   }
-  Statement edges = db_.prepare(
+  Statement edges = db_->prepare(
       "SELECT e.from_id, e.to_id, e.dx, e.dy, e.dtheta FROM edges e "
       "JOIN nodes a ON a.graph_id = e.graph_id AND a.node_id = e.from_id "
       "JOIN nodes b ON b.graph_id = e.graph_id AND b.node_id = e.to_id "
@@ -330,13 +312,13 @@ PoseGraph GraphStore::load_graph(GraphId graph, const PoseGraphOptions& options)
 
 void GraphStore::save_map(SiteId site, std::string_view name, const OccupancyGrid& grid) {
   if (name.empty()) throw DbError(DbErrorCode::kInvalidMap, "map name is empty");
-  Transaction transaction(db_);
-  Statement site_row = db_.prepare("SELECT 1 FROM sites WHERE id = ?1");
+  Transaction transaction(*db_);
+  Statement site_row = db_->prepare("SELECT 1 FROM sites WHERE id = ?1");
   if (!site_row.bind(1, site.value).step()) {
     throw DbError(DbErrorCode::kUnknownSite,
                   "no site " + std::to_string(site.value) + " for map '" + std::string(name) + "'");
   }
-  Statement upsert = db_.prepare(
+  Statement upsert = db_->prepare(
       "INSERT INTO maps(site_id, name, width, height, resolution, origin_x, origin_y, "
       "origin_yaw, cells) VALUES (?1, ?2, ?3, ?4, ?5, ?6, ?7, ?8, ?9) "
       "ON CONFLICT(site_id, name) DO UPDATE SET width = excluded.width, "
@@ -352,7 +334,7 @@ void GraphStore::save_map(SiteId site, std::string_view name, const OccupancyGri
 }
 
 std::optional<OccupancyGrid> GraphStore::load_map(SiteId site, std::string_view name) {
-  Statement query = db_.prepare(
+  Statement query = db_->prepare(
       "SELECT width, height, resolution, origin_x, origin_y, origin_yaw, cells FROM maps "
       "WHERE site_id = ?1 AND name = ?2");
   if (!query.bind(1, site.value).bind(2, name).step()) return std::nullopt;

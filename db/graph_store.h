@@ -3,6 +3,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <span>
 #include <string>
@@ -31,17 +32,22 @@ struct GraphStoreOptions {
   void validate() const;
 };
 
-// The visual-language pose graphs and maps of every site, persisted in one SQLite file.
-// Owns the file's only writer connection: every write and checkpoint goes through it (the
-// SQLite 3.40.1 WAL caveat in NOTES.md). Each write method validates before writing,
+// The visual-language pose graphs and maps of every site, persisted in one SQLite file, over
+// the file's only writer connection: every write and checkpoint goes through it (the SQLite
+// 3.40.1 WAL caveat in NOTES.md). A file that holds missions too is opened once as a StoreFile,
+// which hands this store out; open() is for tools that need the graphs only. Each write method
+// validates before writing,
 // runs in one transaction and returns only after COMMIT, so a returned write survives a
 // kill -9 or power loss, and a throwing one (DbError) changed nothing. Not thread-safe.
 class GraphStore {
  public:
-  // Creates the file and its folders when missing and migrates the schema.
+  // Creates the file and its folders when missing and migrates the schema; the store owns its
+  // connection.
   static GraphStore open(const std::filesystem::path& path, const GraphStoreOptions& options = {});
+  // Over 'writer', the migrated write connection of a StoreFile, which must outlive this.
+  explicit GraphStore(Database& writer) : db_(&writer) {}
 
-  const std::filesystem::path& path() const { return db_.path(); }
+  const std::filesystem::path& path() const { return db_->path(); }
 
   // Registers embedding space 'id' of length 'dim'; a no-op when already registered with
   // 'dim'. kWrongDim when 'dim' <= 0 or 'id' is registered with another dim.
@@ -88,18 +94,17 @@ class GraphStore {
   std::optional<OccupancyGrid> load_map(SiteId site, std::string_view name);
 
   // wal_checkpoint(TRUNCATE) on the writer; false when a reader kept it from completing.
-  bool checkpoint() { return db_.checkpoint(); }
-  // The file's single write connection, for the other stores of the file (MissionStore): every
-  // write and checkpoint goes through it (NOTES.md: SQLite 3.40's WAL-reset bug).
-  Database& writer() { return db_; }
+  bool checkpoint() { return db_->checkpoint(); }
 
  private:
-  explicit GraphStore(Database db) : db_(std::move(db)) {}
+  explicit GraphStore(std::unique_ptr<Database> owned)
+      : owned_(std::move(owned)), db_(owned_.get()) {}
   void insert_node_rows(const GraphInfo& info, std::span<const NodeWrite> batch);
   void bump_revision(GraphId graph);  // Inside the caller's transaction.
   bool node_exists(GraphId graph, NodeId node);
 
-  Database db_;
+  std::unique_ptr<Database> owned_;  // open()'s connection; null over a StoreFile's.
+  Database* db_;                     // Never null.
   std::unordered_map<std::int64_t, GraphInfo> graphs_;  // Graph rows are never changed.
 };
 

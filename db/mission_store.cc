@@ -11,13 +11,19 @@ constexpr std::string_view kNow = "strftime('%Y-%m-%dT%H:%M:%fZ', 'now')";
 constexpr std::string_view kMissionColumns =
     "id, site_id, text, object, state, reason, created_at, updated_at, result";
 
+MissionState state_of(const std::string& name) {
+  const std::optional<MissionState> state = mission_state_named(name);
+  if (!state) throw DbError(DbErrorCode::kCorruptRow, "unknown mission state '" + name + "'");
+  return *state;
+}
+
 MissionRow read_mission(const Statement& q) {
   MissionRow row;
   row.id = q.column_int64(0);
   row.site = SiteId{q.column_int64(1)};
   row.text = q.column_text(2);
   row.object = q.column_text(3);
-  row.state = q.column_text(4);
+  row.state = state_of(q.column_text(4));
   row.reason = q.column_text(5);
   row.created_at = q.column_text(6);
   row.updated_at = q.column_text(7);
@@ -25,12 +31,12 @@ MissionRow read_mission(const Statement& q) {
   return row;
 }
 
-std::int64_t insert_event(Database& db, std::int64_t mission, double stamp_s, std::string_view type,
+std::int64_t insert_event(Database& db, std::int64_t mission, double stamp_s, MissionEventKind kind,
                           std::string_view payload) {
   db.prepare("INSERT INTO mission_events(mission_id, stamp, type, payload) VALUES (?1, ?2, ?3, ?4)")
       .bind(1, mission)
       .bind(2, stamp_s)
-      .bind(3, type)
+      .bind(3, to_string(kind))
       .bind(4, payload)
       .run();
   return db.last_insert_rowid();
@@ -39,9 +45,8 @@ std::int64_t insert_event(Database& db, std::int64_t mission, double stamp_s, st
 }  // namespace
 
 std::int64_t MissionStore::create(SiteId site, std::string_view text, std::string_view object,
-                                  std::string_view state, double stamp_s,
-                                  std::string_view event_payload) {
-  Database& db = store_.writer();
+                                  double stamp_s, std::string_view event_payload) {
+  Database& db = db_;
   Transaction transaction(db);
   Statement exists = db.prepare("SELECT 1 FROM sites WHERE id = ?1");
   if (!exists.bind(1, site.value).step()) {
@@ -51,32 +56,31 @@ std::int64_t MissionStore::create(SiteId site, std::string_view text, std::strin
       .bind(1, site.value)
       .bind(2, text)
       .bind(3, object)
-      .bind(4, state)
+      .bind(4, to_string(MissionState::kAccepted))
       .run();
   const std::int64_t id = db.last_insert_rowid();
-  insert_event(db, id, stamp_s, state, event_payload);
+  insert_event(db, id, stamp_s, MissionEventKind::kAccepted, event_payload);
   transaction.commit();
   return id;
 }
 
-std::int64_t MissionStore::append_event(std::int64_t mission, double stamp_s, std::string_view type,
-                                        std::string_view payload,
-                                        std::optional<std::string_view> state,
+std::int64_t MissionStore::append_event(std::int64_t mission, double stamp_s, MissionEventKind kind,
+                                        std::string_view payload, std::optional<MissionState> state,
                                         std::string_view reason, std::string_view result) {
-  Database& db = store_.writer();
+  Database& db = db_;
   Transaction transaction(db);
   Statement exists = db.prepare("SELECT 1 FROM missions WHERE id = ?1");
   if (!exists.bind(1, mission).step()) {
     throw DbError(DbErrorCode::kUnknownMission, "no mission " + std::to_string(mission));
   }
-  const std::int64_t seq = insert_event(db, mission, stamp_s, type, payload);
+  const std::int64_t seq = insert_event(db, mission, stamp_s, kind, payload);
   if (state) {
     db.prepare(
           "UPDATE missions SET state = ?2, reason = ?3, result = CASE WHEN ?4 = '' THEN "
           "result ELSE ?4 END, updated_at = " +
           std::string(kNow) + " WHERE id = ?1")
         .bind(1, mission)
-        .bind(2, *state)
+        .bind(2, to_string(*state))
         .bind(3, reason)
         .bind(4, result)
         .run();
@@ -86,19 +90,19 @@ std::int64_t MissionStore::append_event(std::int64_t mission, double stamp_s, st
 }
 
 std::optional<MissionRow> MissionStore::get(std::int64_t mission) {
-  Statement q = store_.writer().prepare("SELECT " + std::string(kMissionColumns) +
-                                        " FROM missions WHERE id = ?1");
+  Statement q =
+      db_.prepare("SELECT " + std::string(kMissionColumns) + " FROM missions WHERE id = ?1");
   if (!q.bind(1, mission).step()) return std::nullopt;
   return read_mission(q);
 }
 
-std::vector<MissionRow> MissionStore::list(std::optional<std::string_view> state, int limit,
+std::vector<MissionRow> MissionStore::list(std::optional<MissionState> state, int limit,
                                            std::int64_t before_id) {
-  Statement q = store_.writer().prepare(
+  Statement q = db_.prepare(
       "SELECT " + std::string(kMissionColumns) +
       " FROM missions WHERE (?1 = '' OR state = ?1) AND (?2 = 0 OR id < ?2) ORDER BY id DESC "
       "LIMIT ?3");
-  q.bind(1, state.value_or("")).bind(2, before_id).bind(3, limit);
+  q.bind(1, state ? to_string(*state) : std::string_view("")).bind(2, before_id).bind(3, limit);
   std::vector<MissionRow> rows;
   while (q.step()) rows.push_back(read_mission(q));
   return rows;
@@ -107,7 +111,7 @@ std::vector<MissionRow> MissionStore::list(std::optional<std::string_view> state
 std::vector<MissionEventRow> MissionStore::events_after(std::int64_t after_seq,
                                                         std::optional<std::int64_t> mission,
                                                         int limit) {
-  Statement q = store_.writer().prepare(
+  Statement q = db_.prepare(
       "SELECT seq, mission_id, stamp, type, payload FROM mission_events WHERE seq > ?1 AND "
       "(?2 = 0 OR mission_id = ?2) ORDER BY seq LIMIT ?3");
   q.bind(1, after_seq).bind(2, mission.value_or(0)).bind(3, limit);
@@ -119,29 +123,53 @@ std::vector<MissionEventRow> MissionStore::events_after(std::int64_t after_seq,
   return rows;
 }
 
-std::map<std::string, int> MissionStore::count_by_state() {
-  Statement q = store_.writer().prepare("SELECT state, COUNT(*) FROM missions GROUP BY state");
-  std::map<std::string, int> counts;
-  while (q.step()) counts[q.column_text(0)] = static_cast<int>(q.column_int64(1));
+std::optional<std::string> MissionStore::latest_probability_map(std::int64_t mission) {
+  // Only replans and aborts carry a map (the controller's rule), and few events do at all:
+  // the kinds keep json_extract() off the rest of the mission's events.
+  Statement q = db_.prepare(
+      "SELECT json_extract(payload, '$.probability_map') FROM mission_events WHERE mission_id = "
+      "?1 AND type IN (?2, ?3) AND json_extract(payload, '$.probability_map') IS NOT NULL ORDER "
+      "BY seq DESC LIMIT 1");
+  q.bind(1, mission)
+      .bind(2, to_string(MissionEventKind::kReplan))
+      .bind(3, to_string(MissionEventKind::kAborted));
+  if (!q.step()) return std::nullopt;
+  return q.column_text(0);
+}
+
+std::map<MissionState, int> MissionStore::count_by_state() {
+  Statement q = db_.prepare("SELECT state, COUNT(*) FROM missions GROUP BY state");
+  std::map<MissionState, int> counts;
+  while (q.step()) counts[state_of(q.column_text(0))] = static_cast<int>(q.column_int64(1));
   return counts;
 }
 
 std::int64_t MissionStore::last_seq() {
-  Statement q = store_.writer().prepare("SELECT COALESCE(MAX(seq), 0) FROM mission_events");
+  Statement q = db_.prepare("SELECT COALESCE(MAX(seq), 0) FROM mission_events");
   q.step();
   return q.column_int64(0);
 }
 
 int MissionStore::abort_unfinished(std::string_view reason, double stamp_s,
                                    std::string_view payload) {
+  std::vector<MissionState> unfinished;
+  std::string sql = "SELECT id FROM missions WHERE state IN (";
+  for (const MissionState state : kMissionStates) {
+    if (is_terminal(state)) continue;
+    unfinished.push_back(state);
+    sql += (unfinished.size() > 1 ? ", ?" : "?") + std::to_string(unfinished.size());
+  }
   std::vector<std::int64_t> open;
   {
-    Statement q = store_.writer().prepare(
-        "SELECT id FROM missions WHERE state IN ('accepted', 'executing', 'canceling')");
+    Statement q = db_.prepare(sql + ")");  // The state index answers it.
+    for (std::size_t i = 0; i < unfinished.size(); ++i) {
+      q.bind(static_cast<int>(i + 1), to_string(unfinished[i]));
+    }
     while (q.step()) open.push_back(q.column_int64(0));
   }
-  for (const std::int64_t id : open)
-    append_event(id, stamp_s, "aborted", payload, "aborted", reason);
+  for (const std::int64_t id : open) {
+    append_event(id, stamp_s, MissionEventKind::kAborted, payload, MissionState::kAborted, reason);
+  }
   return static_cast<int>(open.size());
 }
 

@@ -8,7 +8,8 @@
 #include <string_view>
 #include <vector>
 
-#include "db/graph_store.h"
+#include "core/nav/mission_types.h"
+#include "db/database.h"
 #include "db/store_types.h"
 
 namespace vlpg {
@@ -19,7 +20,7 @@ struct MissionRow {
   SiteId site;
   std::string text;    // What the person typed.
   std::string object;  // The object phrase extracted from it.
-  std::string state;   // accepted | executing | canceling | succeeded | canceled | aborted.
+  MissionState state = MissionState::kAccepted;
   std::string reason;  // Why it ended other than in success.
   std::string created_at;
   std::string updated_at;
@@ -31,36 +32,42 @@ struct MissionEventRow {
   std::int64_t seq = 0;
   std::int64_t mission_id = 0;
   double stamp_s = 0.0;
-  std::string type;
+  std::string type;     // A MissionEventKind's name, as stored (files outlive builds).
   std::string payload;  // JSON text.
 };
 
-// Missions and their events in the store's file, written through the GraphStore's single
-// write connection, every call one transaction: an acknowledged event survives a kill -9.
+// Missions and their events in a StoreFile, written through its single write connection,
+// every call one transaction: an acknowledged event survives a kill -9.
+// States and event kinds are typed here and stored by name (the schema's CHECK lists the same
+// states).
 class MissionStore {
  public:
-  // Keeps a reference to 'store', which must outlive this object.
-  explicit MissionStore(GraphStore& store) : store_(store) {}
+  // Over 'writer', the migrated write connection of a StoreFile, which must outlive this.
+  explicit MissionStore(Database& writer) : db_(writer) {}
 
-  // A new mission in 'state' with its first event; returns its id. kUnknownSite, kConstraint.
-  std::int64_t create(SiteId site, std::string_view text, std::string_view object,
-                      std::string_view state, double stamp_s, std::string_view event_payload);
+  // A new mission, accepted, with its kAccepted event; returns its id. kUnknownSite,
+  // kConstraint.
+  std::int64_t create(SiteId site, std::string_view text, std::string_view object, double stamp_s,
+                      std::string_view event_payload);
   // Appends an event and, when 'state' is set, moves the mission there (with 'reason' and,
   // when not empty, 'result') in the same transaction. Returns the event's seq.
-  // kUnknownMission, kConstraint for an unknown state.
-  std::int64_t append_event(std::int64_t mission, double stamp_s, std::string_view type,
+  // kUnknownMission.
+  std::int64_t append_event(std::int64_t mission, double stamp_s, MissionEventKind kind,
                             std::string_view payload,
-                            std::optional<std::string_view> state = std::nullopt,
+                            std::optional<MissionState> state = std::nullopt,
                             std::string_view reason = "", std::string_view result = "");
   std::optional<MissionRow> get(std::int64_t mission);
   // Newest first; only 'state' when set; at most 'limit' rows with id < 'before_id' (0: any).
-  std::vector<MissionRow> list(std::optional<std::string_view> state, int limit,
+  std::vector<MissionRow> list(std::optional<MissionState> state, int limit,
                                std::int64_t before_id = 0);
   // Events with seq > 'after_seq', oldest first, of 'mission' when set, at most 'limit'.
   std::vector<MissionEventRow> events_after(std::int64_t after_seq,
                                             std::optional<std::int64_t> mission, int limit);
+  // The JSON text of the 'probability_map' member of the newest event of 'mission' that has
+  // one, extracted by SQLite (the events are not read back); nullopt when none has.
+  std::optional<std::string> latest_probability_map(std::int64_t mission);
   // Missions per state (states without missions are absent), one indexed query.
-  std::map<std::string, int> count_by_state();
+  std::map<MissionState, int> count_by_state();
   // The highest seq written so far (0 when none).
   std::int64_t last_seq();
   // Every mission not yet ended becomes aborted with 'reason' and an "aborted" event carrying
@@ -68,7 +75,7 @@ class MissionStore {
   int abort_unfinished(std::string_view reason, double stamp_s, std::string_view payload);
 
  private:
-  GraphStore& store_;
+  Database& db_;
 };
 
 }  // namespace vlpg

@@ -38,6 +38,10 @@ void ViewpointQueryOptions::validate() const {
   if (!(logit_scale > 0.0) || !std::isfinite(logit_scale)) {
     throw std::invalid_argument("ViewpointQueryOptions.logit_scale must be finite and > 0");
   }
+  if (!(min_probability >= 0.0 && min_probability <= 1.0)) {
+    throw std::invalid_argument("ViewpointQueryOptions.min_probability must be in [0, 1], got " +
+                                std::to_string(min_probability));
+  }
   dbscan.validate();
   fov.validate();
 }
@@ -123,6 +127,11 @@ ViewpointQueryResult ViewpointQuery::run(const PoseGraph& graph, const TextQuery
                      }
                      return a.confidence > b.confidence;
                    });
+  const double floor = options_.min_probability;
+  std::erase_if(result.clusters, [floor](const ViewpointCluster& c) {
+    return c.members.front().probability < floor;  // Members are in descending probability.
+  });
+  std::erase_if(result.noise, [floor](const ScoredNode& n) { return n.probability < floor; });
   return result;
 }
 

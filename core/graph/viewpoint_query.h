@@ -18,6 +18,10 @@ struct ViewpointQueryOptions {
   double logit_scale = 100.0;  // CLIP's learned logit scale, applied before the softmax.
   DbscanOptions dbscan;        // On (x, y, cos t, sin t); eps in metres / unit-circle units.
   FovOptions fov;              // FOVs of eq. 4, clipped by the map.
+  // Clusters whose best member's p(object) is below this, and noise nodes below it, are left
+  // out of the result (top_k keeps them), in [0, 1]. With a word the graph has never seen
+  // every node's p(object) is near 0 and the top k are only the least bad matches; 0 keeps all.
+  double min_probability = 0.0;
 
   // Throws std::invalid_argument naming the field when a value is out of range.
   void validate() const;

@@ -52,12 +52,9 @@ MissionController::MissionController(MissionContext context, Robot& robot,
       camera_(options.camera) {
   if (object_.empty()) throw std::invalid_argument("MissionController: empty object phrase");
   start_s_ = robot_.now_s();
-  emit("accepted", "mission accepted: view the " + object_);
 }
 
-bool MissionController::done() const {
-  return result_.state != MissionState::kAccepted && result_.state != MissionState::kExecuting;
-}
+bool MissionController::done() const { return is_terminal(result_.state); }
 
 void MissionController::start() {
   result_.state = MissionState::kExecuting;
@@ -104,8 +101,9 @@ void MissionController::begin(std::vector<ViewpointCluster> clusters) {
   cluster_ = 0;
   result_.clusters_tried = 1;
   const ViewpointCluster& c = clusters_.front();
-  emit("viewpoint", "initial viewpoint " + format_pose(c.best.pose) + " from a cluster of " +
-                        std::to_string(c.members.size()) + " views");
+  emit(MissionEventKind::kViewpoint, "initial viewpoint " + format_pose(c.best.pose) +
+                                         " from a cluster of " + std::to_string(c.members.size()) +
+                                         " views");
   if (!drive_to(c.best.pose, "initial viewpoint")) handle_miss(robot_.state().pose);
 }
 
@@ -121,7 +119,7 @@ bool MissionController::tick() {
   const bool strong = seen.detection && seen.detection->score >= options_.min_detection_score;
   consecutive_ = strong ? consecutive_ + 1 : 0;
   if (strong) {
-    if (!last_detection_) emit("detected", "the " + object_ + " is in view");
+    if (!last_detection_) emit(MissionEventKind::kDetected, "the " + object_ + " is in view");
     last_detection_ = seen.detection;
     last_seen_s_ = seen.stamp_s;
   } else if (last_detection_ && seen.stamp_s - last_seen_s_ > options_.lost_timeout_s) {
@@ -171,9 +169,11 @@ void MissionController::tick_navigate(const UnicycleState& state, const RobotObs
     if (stuck_replans_ < options_.stuck_replans && plan_path(state.pose)) {
       ++stuck_replans_;
       best_goal_time_s_ = now;
-      emit("stuck", "no progress towards " + format_pose(*goal_) + "; planned a new path");
+      emit(MissionEventKind::kStuck,
+           "no progress towards " + format_pose(*goal_) + "; planned a new path");
     } else {
-      emit("stuck", "no progress towards " + format_pose(*goal_) + "; giving the viewpoint up");
+      emit(MissionEventKind::kStuck,
+           "no progress towards " + format_pose(*goal_) + "; giving the viewpoint up");
       handle_miss(state.pose);
       return;
     }
@@ -264,9 +264,9 @@ void MissionController::handle_miss(const Pose2& pose_seen) {
       const std::optional<Pose2> next = search_->plan_next(robot_.state().pose);
       if (!next) break;
       ++result_.replans;
-      emit("replan", "not in view; local search viewpoint " + std::to_string(search_->replans()) +
-                         " of " + std::to_string(options_.search.max_replans) + " at " +
-                         format_pose(*next));
+      emit(MissionEventKind::kReplan,
+           "not in view; local search viewpoint " + std::to_string(search_->replans()) + " of " +
+               std::to_string(options_.search.max_replans) + " at " + format_pose(*next));
       if (drive_to(*next, "local search")) return;
       search_->report_miss(*next);
     }
@@ -283,8 +283,8 @@ bool MissionController::try_next_cluster() {
     ++cluster_;
     ++result_.clusters_tried;
     search_.reset();
-    emit("next_cluster", "trying cluster " + std::to_string(cluster_ + 1) + " of " +
-                             std::to_string(clusters_.size()));
+    emit(MissionEventKind::kNextCluster, "trying cluster " + std::to_string(cluster_ + 1) + " of " +
+                                             std::to_string(clusters_.size()));
     if (drive_to(clusters_[cluster_].best.pose, "next cluster")) return true;
   }
   return false;
@@ -298,7 +298,8 @@ bool MissionController::drive_to(const Pose2& goal, const std::string& why) {
   if (robot_.capabilities().cmd_vel) {
     follower_.reset();
     if (!plan_path(robot)) {
-      emit("unreachable", why + " " + format_pose(goal) + " is unreachable: " + plan_error_);
+      emit(MissionEventKind::kUnreachable,
+           why + " " + format_pose(goal) + " is unreachable: " + plan_error_);
       return false;
     }
   } else {
@@ -382,17 +383,17 @@ void MissionController::finish(MissionState state, MissionFailure failure,
   result_.detection = last_detection_;
   result_.duration_s = robot_.now_s() - start_s_;
   phase_ = MissionPhase::kDone;
-  emit(std::string(to_string(state)),
+  emit(end_event(state),
        state == MissionState::kSucceeded ? "the " + object_ + " is in view and centred" : reason);
 }
 
 void MissionController::set_phase(MissionPhase phase, const std::string& message) {
   phase_ = phase;
   phase_start_s_ = robot_.now_s();
-  emit("phase", message);
+  emit(MissionEventKind::kPhase, message);
 }
 
-void MissionController::emit(const std::string& type, const std::string& message) {
+void MissionController::emit(MissionEventKind kind, const std::string& message) {
   if (!sink_) {
     ++events_;
     return;
@@ -400,16 +401,17 @@ void MissionController::emit(const std::string& type, const std::string& message
   MissionEvent event;
   event.index = events_++;
   event.stamp_s = robot_.now_s();
-  event.type = type;
+  event.kind = kind;
   event.state = result_.state;
   event.phase = phase_;
   event.message = message;
   event.goal = goal_;
-  if (type == "phase" && phase_ == MissionPhase::kNavigate) event.path = path_;
-  if (type == "detected") event.detection = last_detection_;
-  if (search_ && (type == "replan" || type == "aborted")) {
+  if (kind == MissionEventKind::kPhase && phase_ == MissionPhase::kNavigate) event.path = path_;
+  if (kind == MissionEventKind::kDetected) event.detection = last_detection_;
+  if (search_ && (kind == MissionEventKind::kReplan || kind == MissionEventKind::kAborted)) {
     event.probability_map = snapshot_of(search_->probability_map(), search_->window());
   }
+  if (done()) event.result = result_;
   sink_(event);
 }
 

@@ -32,7 +32,9 @@ struct MissionContext {
 // The mission state machine over a Robot (paper Fig. 1-a): initial viewpoint from the VLPG,
 // navigate (Theta* + MPEPC local planner), detect, centre; or, not in view, local search and
 // navigate again; optionally the next-ranked cluster; success, or aborted with a reason. Driven
-// by tick() once per control period from one thread; every transition is a MissionEvent.
+// by tick() once per control period from one thread; every transition is a MissionEvent, the
+// first one when start*() is called (accepting a mission is the caller's: a service accepts and
+// queues it before a controller exists), the last one carrying the result.
 class MissionController {
  public:
   using EventSink = std::function<void(const MissionEvent&)>;
@@ -88,7 +90,7 @@ class MissionController {
   std::optional<Pose2> nearest_free(const Pose2& pose) const;
   bool confirmed() const { return consecutive_ >= options_.confirm_detections; }
   void finish(MissionState state, MissionFailure failure, const std::string& reason);
-  void emit(const std::string& type, const std::string& message);
+  void emit(MissionEventKind kind, const std::string& message);
   void set_phase(MissionPhase phase, const std::string& message);
 
   MissionContext context_;

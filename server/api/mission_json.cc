@@ -34,7 +34,7 @@ nlohmann::json probability_map_json(const ProbabilityMapSnapshot& map) {
 nlohmann::json event_payload(const MissionEvent& event) {
   nlohmann::json j = {{"index", event.index},
                       {"stamp", event.stamp_s},
-                      {"type", event.type},
+                      {"type", std::string(to_string(event.kind))},
                       {"state", std::string(to_string(event.state))},
                       {"phase", std::string(to_string(event.phase))},
                       {"message", event.message},
@@ -55,7 +55,7 @@ nlohmann::json mission_json(const MissionRow& row) {
   return {{"id", row.id},
           {"text", row.text},
           {"object", row.object},
-          {"state", row.state},
+          {"state", std::string(to_string(row.state))},
           {"reason", row.reason},
           {"created_at", row.created_at},
           {"updated_at", row.updated_at},

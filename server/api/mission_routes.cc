@@ -62,14 +62,10 @@ http::HttpResponse submit(MissionService& missions, const http::RouteRequest& r)
 }
 
 http::HttpResponse list(MissionService& missions, const http::RouteRequest& r) {
-  std::optional<std::string> state;
+  std::optional<MissionState> state;
   if (const std::string* s = r.query("state")) {
-    static const char* const kStates[] = {"accepted",  "executing", "canceling",
-                                          "succeeded", "canceled",  "aborted"};
-    bool known = false;
-    for (const char* k : kStates) known = known || *s == k;
-    if (!known) throw ApiError(400, "invalid_value", "unknown state '" + *s + "'", "state");
-    state = *s;
+    state = mission_state_named(*s);
+    if (!state) throw ApiError(400, "invalid_value", "unknown state '" + *s + "'", "state");
   }
   const int limit = static_cast<int>(http::query_integer(r, "limit", 50, 1, kMaxPage));
   const std::int64_t before = http::query_integer(r, "before", 0, 0, INT64_MAX);
@@ -93,13 +89,13 @@ http::HttpResponse events(MissionService& missions, const http::RouteRequest& r,
 
 json probability_map_or_404(MissionService& missions, std::int64_t id) {
   existing(missions, id);
-  std::optional<json> map = missions.probability_map(id);
+  const std::optional<std::string> map = missions.probability_map(id);
   if (!map) {
     throw ApiError(404, "not_found",
                    "mission " + std::to_string(id) + " has no probability map (no local search)",
                    "id");
   }
-  return *map;
+  return json::parse(*map);  // The one map, as the service stored it.
 }
 
 // p_l as a heatmap (OpenCV's JET: blue low, red high), north up, kPngPixelsPerCell per cell.

@@ -14,9 +14,6 @@ using http::ApiError;
 using nlohmann::json;
 
 constexpr std::size_t kMaxObjectChars = 200;
-// Clusters whose best member scores below this are left out by default: with an unknown word
-// every node's p(object) is near 0 and the top k are only the least bad matches.
-constexpr double kDefaultMinProbability = 0.5;
 
 json scored_json(const ScoredNode& n) {
   return {{"id", n.id},
@@ -25,6 +22,7 @@ json scored_json(const ScoredNode& n) {
           {"probability", n.probability}};
 }
 
+// 'r' as queried: its clusters and noise are those at or above 'min_probability' already.
 json result_json(const std::string& object, int k, double min_probability,
                  const ViewpointQueryResult& r) {
   double max_probability = 0.0;
@@ -32,9 +30,6 @@ json result_json(const std::string& object, int k, double min_probability,
   json clusters = json::array();
   int rank = 1;
   for (const ViewpointCluster& c : r.clusters) {
-    double best = 0.0;
-    for (const ScoredNode& m : c.members) best = std::max(best, m.probability);
-    if (best < min_probability) continue;
     json members = json::array();
     for (const ScoredNode& m : c.members) members.push_back(scored_json(m));
     const json viewpoint = {
@@ -48,9 +43,7 @@ json result_json(const std::string& object, int k, double min_probability,
                         {"members", members}});
   }
   json noise = json::array();
-  for (const ScoredNode& n : r.noise) {
-    if (n.probability >= min_probability) noise.push_back(scored_json(n));
-  }
+  for (const ScoredNode& n : r.noise) noise.push_back(scored_json(n));
   return {{"object", object},
           {"k", k},
           {"min_probability", min_probability},
@@ -76,15 +69,17 @@ http::HttpResponse viewpoints(ServeContext& context, const http::RouteRequest& r
   const json* k_json = http::optional(body, "k");
   const int k = k_json ? static_cast<int>(http::integer(*k_json, "k", 1, context.options.max_k))
                        : context.options.top_k;
-  const json* p_json = http::optional(body, "min_probability");
-  const double min_probability =
-      p_json ? http::finite_number(*p_json, "min_probability") : kDefaultMinProbability;
-  if (min_probability < 0.0 || min_probability > 1.0) {
+  ViewpointQueryOptions options = context.graph.query_options();
+  options.top_k = k;
+  if (const json* p_json = http::optional(body, "min_probability")) {
+    options.min_probability = http::finite_number(*p_json, "min_probability");
+  }
+  if (options.min_probability < 0.0 || options.min_probability > 1.0) {
     throw ApiError(422, "invalid_value", "min_probability must be in [0, 1]", "min_probability");
   }
   try {
     return http::json_response(
-        200, result_json(object, k, min_probability, context.graph.query(object, k)));
+        200, result_json(object, k, options.min_probability, context.graph.query(object, options)));
   } catch (const GraphError& e) {
     throw to_api_error(e);
   }

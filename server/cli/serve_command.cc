@@ -14,6 +14,9 @@
 #include "server/foxglove/foxglove_endpoint.h"
 #include "server/http/http_server.h"
 #include "server/http/static_files.h"
+#include "server/robot/remote_robot_driver.h"
+#include "server/robot/sim_robot_driver.h"
+#include "server/service/world_ground_truth.h"
 #include "server/world/world_json.h"
 
 namespace vlpg::server {
@@ -44,21 +47,10 @@ void register_routes(http::Router& router, ServeContext& context,
   });
 }
 
-// Clusters whose best member scores below this are no candidate (as POST /api/v1/viewpoints):
-// with an unknown word every node's p(object) is near 0 and the top k are the least bad matches.
-constexpr double kMissionMinProbability = 0.5;
-
-MissionService::Hooks mission_hooks(const ServeOptions& options, GraphService& graph,
-                                    http::JsonLog& log) {
+MissionService::Hooks mission_hooks(GraphService& graph, http::JsonLog& log) {
   MissionService::Hooks hooks;
-  hooks.query = [&graph, k = options.top_k](const std::string& object) {
-    ViewpointQueryResult r = graph.query(object, k);
-    std::erase_if(r.clusters, [](const ViewpointCluster& c) {
-      double best = 0.0;
-      for (const ScoredNode& m : c.members) best = std::max(best, m.probability);
-      return best < kMissionMinProbability;
-    });
-    return r;
+  hooks.query = [&graph](const std::string& object, const ViewpointQueryOptions& options) {
+    return graph.query(object, options);
   };
   // The simulator's views embed in the simulated encoder's space only; with CLIP the graph
   // grows from the nodes robots POST.
@@ -78,26 +70,32 @@ MissionService::Hooks mission_hooks(const ServeOptions& options, GraphService& g
   return hooks;
 }
 
-MissionServiceOptions mission_options(const ServeOptions& options, const World& world) {
+MissionServiceOptions mission_options(const ServeOptions& options, const GraphService& graph) {
   MissionServiceOptions m;
   m.sim_rate = options.sim_rate;
   m.queue_limit = static_cast<std::size_t>(options.mission_queue_limit);
   m.mission.next_cluster_fallback = options.next_cluster_fallback;
-  m.mission.query.fov.max_range_m = options.fov_range_m;
-  m.mission.query.dbscan = {options.cluster_eps, options.min_samples};
-  m.mission.query.top_k = options.top_k;
-  m.start = resolve_start(world.map, std::nullopt, m.robot.limits.radius_m);
+  m.mission.query = graph.query_options();  // As POST /api/v1/viewpoints queries.
+  m.start = resolve_start(graph.world().map, std::nullopt, m.robot.limits.radius_m);
   return m;
 }
 
+// The robot missions drive: whichever connects at /api/v1/robot with 'link', else the
+// in-process simulator in 'world'. 'world' must outlive the driver.
+std::unique_ptr<robot::RobotDriver> mission_robot(const World& world,
+                                                  const MissionServiceOptions& m,
+                                                  robot::RobotLink* link) {
+  if (link) return std::make_unique<robot::RemoteRobotDriver>(*link, world.map);
+  return std::make_unique<robot::SimRobotDriver>(world, m.start, m.robot, m.sim_rate);
+}
+
 void register_mission_metrics(http::MetricsRegistry& metrics, MissionService& missions) {
-  for (const char* state :
-       {"accepted", "executing", "canceling", "succeeded", "canceled", "aborted"}) {
-    metrics.gauge_callback("vlpg_missions", "missions by state (stored)",
-                           [&missions, s = std::string(state)] {
-                             return static_cast<double>(missions.state_counts()[s]);
-                           },
-                           {{"state", state}});
+  for (const MissionState state : kMissionStates) {
+    const std::string name(to_string(state));
+    metrics.gauge_callback(
+        "vlpg_missions", "missions by state (stored)",
+        [&missions, state] { return static_cast<double>(missions.state_counts()[state]); },
+        {{"state", name}});
   }
   metrics.gauge_callback("vlpg_missions_queued", "missions waiting behind the running one",
                          [&missions] { return static_cast<double>(missions.queued()); });
@@ -152,8 +150,12 @@ int serve(const ServeOptions& options, http::JsonLog& log) {
   // "remote": missions drive whichever robot connects at /api/v1/robot (README "Robot link").
   std::unique_ptr<robot::RobotLink> link;
   if (options.robot == "remote") link = std::make_unique<robot::RobotLink>();
-  MissionService missions(graph->world(), mission_hooks(options, *graph, log), hub, log,
-                          mission_options(options, graph->world()), link.get());
+  const MissionServiceOptions mission = mission_options(options, *graph);
+  // The world is the simulator's, and the truth of a simulated remote robot that reports its
+  // true pose; a real robot reports none, so nothing is scored.
+  MissionService missions(mission_robot(graph->world(), mission, link.get()),
+                          mission_hooks(*graph, log), hub, log, mission,
+                          std::make_unique<WorldGroundTruth>(graph->world(), mission.robot.camera));
   register_mission_routes(router, missions);
   register_robot_routes(router, missions, link.get());
   register_mission_metrics(metrics, missions);

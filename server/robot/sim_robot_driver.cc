@@ -21,11 +21,10 @@ double validated_rate(double sim_rate) {
 }  // namespace
 
 SimRobotDriver::SimRobotDriver(World world, const Pose2& start,
-                               const SimulatedRobotOptions& options, double sim_rate,
-                               const SimEncoder& encoder)
-    : robot_(std::move(world), start, options),
+                               const SimulatedRobotOptions& options, double sim_rate)
+    : encoder_(world.objects, SimEncoderOptions{}),
+      robot_(std::move(world), start, options),
       sim_rate_(validated_rate(sim_rate)),
-      encoder_(encoder),
       next_wall_(SteadyClock::now()) {}
 
 bool SimRobotDriver::cycle() {

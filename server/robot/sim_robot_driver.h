@@ -15,10 +15,10 @@ namespace vlpg::server::robot {
 // simulated seconds per wall second.
 class SimRobotDriver final : public RobotDriver {
  public:
-  // 'encoder' embeds the views offered to the VLPG and must outlive this. Throws
-  // std::invalid_argument for bad options, a 'start' in collision or sim_rate <= 0.
+  // The views offered to the VLPG are embedded by the simulated encoder of 'world''s objects.
+  // Throws std::invalid_argument for bad options, a 'start' in collision or sim_rate <= 0.
   SimRobotDriver(World world, const Pose2& start, const SimulatedRobotOptions& options,
-                 double sim_rate, const SimEncoder& encoder);
+                 double sim_rate);
 
   const char* mode() const override { return "sim"; }
   Robot& robot() override { return robot_; }
@@ -31,9 +31,9 @@ class SimRobotDriver final : public RobotDriver {
   std::optional<GraphView> graph_view(std::uint64_t seed) override;
 
  private:
+  SimEncoder encoder_;  // Before robot_, which takes the world.
   SimulatedRobot robot_;
   double sim_rate_;
-  const SimEncoder& encoder_;
   std::chrono::steady_clock::time_point next_wall_;
   std::mutex mutex_;
   std::condition_variable wake_;

@@ -16,6 +16,9 @@ constexpr char kSimEncoderDescription[] =
     "simulated concept encoder (stand-in for CLIP, DESIGN.md)";
 constexpr char kClipEncoderDescription[] = "CLIP (openai/CLIP weights, C++ forward pass on Eigen)";
 constexpr char kMapName[] = "map";
+// Clusters whose best member scores below this are no candidate: with an unknown word every
+// node's p(object) is near 0 and the top k are only the least bad matches.
+constexpr double kMinCandidateProbability = 0.5;
 
 // The site of a world folder: its name, as `vlpg-nav explore` names it.
 std::string site_name(const std::filesystem::path& world_dir) {
@@ -51,6 +54,7 @@ GraphService::GraphService(const ServeOptions& options, std::shared_ptr<http::St
   query_options_.top_k = options.top_k;
   query_options_.fov.max_range_m = options.fov_range_m;
   query_options_.dbscan = {options.cluster_eps, options.min_samples};
+  query_options_.min_probability = kMinCandidateProbability;
   query_options_.validate();
 }
 
@@ -61,20 +65,20 @@ std::unique_ptr<GraphService> GraphService::open(const ServeOptions& options,
   const auto open_store = [&] {
     GraphStoreOptions store_options;
     store_options.log_open = false;  // The "starting" log line names the SQLite version.
-    s->store_.emplace(GraphStore::open(options.db, store_options));
-    s->store_->register_encoder(
+    s->file_.emplace(options.db, store_options);
+    s->store().register_encoder(
         s->encoder_id_, s->encoder_->dim(),
         s->embeds_images_ ? kClipEncoderDescription : kSimEncoderDescription);
-    s->site_ = s->store_->ensure_site(s->site_name_);
-    s->graph_id_ = s->store_->ensure_graph(s->site_, s->encoder_id_);
+    s->site_ = s->store().ensure_site(s->site_name_);
+    s->graph_id_ = s->store().ensure_graph(s->site_, s->encoder_id_);
   };
   open_store();
   s->refuse_other_encoders_graph();
   // Exploring the simulated world gives the simulated encoder's embeddings only.
-  if (s->store_->node_count(s->graph_id_) == 0 && options.explore_on_empty && !s->embeds_images_) {
+  if (s->store().node_count(s->graph_id_) == 0 && options.explore_on_empty && !s->embeds_images_) {
     log.info("graph is empty; exploring the world to build it",
              {{"world", options.world.string()}, {"db", options.db.string()}});
-    s->store_.reset();  // The explorer opens the file's single writer itself.
+    s->file_.reset();  // The explorer opens the file's single writer itself.
     ExploreCommandOptions explore;
     explore.novelty_eps = options.novelty_eps;
     explore.exploration.max_sim_time_s = options.explore_max_sim_time_s;
@@ -84,9 +88,9 @@ std::unique_ptr<GraphService> GraphService::open(const ServeOptions& options,
                                   {"wall_s", report.exploration.wall_s}});
     open_store();
   }
-  std::optional<OccupancyGrid> stored_map = s->store_->load_map(s->site_, kMapName);
+  std::optional<OccupancyGrid> stored_map = s->store().load_map(s->site_, kMapName);
   if (!stored_map) {
-    s->store_->save_map(s->site_, kMapName, s->world_.map);
+    s->store().save_map(s->site_, kMapName, s->world_.map);
     stored_map = s->world_.map;
   }
   s->map_ = std::make_shared<const OccupancyGrid>(std::move(*stored_map));
@@ -94,20 +98,20 @@ std::unique_ptr<GraphService> GraphService::open(const ServeOptions& options,
   graph_options.encoder_id = s->encoder_id_;
   graph_options.dim = s->encoder_->dim();
   graph_options.novelty_eps = options.novelty_eps;
-  s->graph_.emplace(s->store_->load_graph(s->graph_id_, graph_options));
+  s->graph_.emplace(s->store().load_graph(s->graph_id_, graph_options));
   for (const Node& n : s->graph_->nodes()) s->next_id_ = std::max(s->next_id_, n.id + 1);
-  s->revision_ = static_cast<std::uint64_t>(s->store_->revision(s->graph_id_));
+  s->revision_ = static_cast<std::uint64_t>(s->store().revision(s->graph_id_));
   s->size_ = s->graph_->size();
   return s;
 }
 
 void GraphService::refuse_other_encoders_graph() {
-  if (store_->node_count(graph_id_) > 0) return;
-  for (const GraphInfo& other : store_->graphs_of_site(site_)) {
+  if (store().node_count(graph_id_) > 0) return;
+  for (const GraphInfo& other : store().graphs_of_site(site_)) {
     if (other.encoder_id == encoder_id_) continue;
-    const std::int64_t nodes = store_->node_count(other.id);
+    const std::int64_t nodes = store().node_count(other.id);
     if (nodes == 0) continue;
-    throw EncoderMismatch(store_->path().string() + " holds the graph of site '" + site_name_ +
+    throw EncoderMismatch(file_->path().string() + " holds the graph of site '" + site_name_ +
                           "' built with encoder '" + other.encoder_id + "' (" +
                           std::to_string(nodes) + " nodes); this service embeds with '" +
                           encoder_id_ +
@@ -168,7 +172,7 @@ std::optional<Node> GraphService::live_node(NodeId id) const {
 NodeId GraphService::allocate_node_id() {
   NodeId id = next_id_;
   // Retired rows stay in SQLite with their ids; never reuse one.
-  while (store_->load_node(graph_id_, id)) ++id;
+  while (store().load_node(graph_id_, id)) ++id;
   return id;
 }
 
@@ -191,7 +195,7 @@ InsertResult GraphService::insert_node(const NodeInput& input) {
   if (!result.inserted()) return result;
   const NodeId id = allocate_node_id();
   const Node node{id, input.stamp_s, input.pose};
-  store_->insert_node(graph_id_, node, input.embedding);  // Committed before memory changes.
+  store().insert_node(graph_id_, node, input.embedding);  // Committed before memory changes.
   {
     const std::unique_lock lock(graph_mutex_);
     graph_->add_node(input, id);
@@ -224,7 +228,7 @@ void GraphService::update_poses(std::span<const std::pair<NodeId, Pose2>> poses)
       }
     }
   }
-  store_->update_poses(graph_id_, poses);
+  store().update_poses(graph_id_, poses);
   {
     const std::unique_lock lock(graph_mutex_);
     graph_->update_poses(poses);
@@ -238,7 +242,7 @@ void GraphService::update_poses(std::span<const std::pair<NodeId, Pose2>> poses)
 bool GraphService::delete_node(NodeId id) {
   const std::lock_guard write(store_mutex_);
   if (!live_node(id)) return false;
-  store_->delete_node(graph_id_, id);
+  store().delete_node(graph_id_, id);
   {
     const std::unique_lock lock(graph_mutex_);
     graph_->remove_node(id);
@@ -252,7 +256,7 @@ bool GraphService::delete_node(NodeId id) {
 bool GraphService::retire_node(NodeId id) {
   const std::lock_guard write(store_mutex_);
   if (!live_node(id)) return false;
-  store_->retire_node(graph_id_, id);
+  store().retire_node(graph_id_, id);
   {
     const std::unique_lock lock(graph_mutex_);
     graph_->remove_node(id);
@@ -264,9 +268,14 @@ bool GraphService::retire_node(NodeId id) {
 }
 
 ViewpointQueryResult GraphService::query(const std::string& object, int k) const {
-  const std::vector<float> prompt = encoder_->encode_text("A photo of " + object);
   ViewpointQueryOptions options = query_options_;
   options.top_k = k;
+  return query(object, options);
+}
+
+ViewpointQueryResult GraphService::query(const std::string& object,
+                                         const ViewpointQueryOptions& options) const {
+  const std::vector<float> prompt = encoder_->encode_text("A photo of " + object);
   const std::shared_lock lock(graph_mutex_);
   // Cheap to build (scratch sized to the map); one per request keeps queries concurrent.
   ViewpointQuery query(*map_, options);
@@ -280,7 +289,7 @@ std::shared_ptr<const OccupancyGrid> GraphService::map() const {
 
 void GraphService::replace_map(OccupancyGrid grid) {
   const std::lock_guard write(store_mutex_);
-  store_->save_map(site_, kMapName, grid);
+  store().save_map(site_, kMapName, grid);
   auto next = std::make_shared<const OccupancyGrid>(std::move(grid));
   const std::unique_lock lock(graph_mutex_);
   map_ = std::move(next);
@@ -288,13 +297,12 @@ void GraphService::replace_map(OccupancyGrid grid) {
 
 bool GraphService::checkpoint() {
   const std::lock_guard write(store_mutex_);
-  return store_->checkpoint();
+  return file_->checkpoint();
 }
 
 void GraphService::with_mission_store(const std::function<void(MissionStore&)>& work) {
   const std::lock_guard write(store_mutex_);
-  MissionStore missions(*store_);
-  work(missions);
+  work(file_->missions());
 }
 
 }  // namespace vlpg::server

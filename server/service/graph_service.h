@@ -22,6 +22,7 @@
 #include "core/sim/world.h"
 #include "db/graph_store.h"
 #include "db/mission_store.h"
+#include "db/store_file.h"
 #include "server/http/json_log.h"
 #include "server/http/stream_hub.h"
 #include "server/service/serve_options.h"
@@ -85,8 +86,14 @@ class GraphService {
   bool delete_node(NodeId id);
   bool retire_node(NodeId id);
 
-  // Paper Sec. III-B for "A photo of {object}" with top 'k'.
+  // Paper Sec. III-B for "A photo of {object}" with 'options' (clusters and noise below their
+  // min_probability left out). Throws std::invalid_argument for bad options.
+  ViewpointQueryResult query(const std::string& object, const ViewpointQueryOptions& options) const;
+  // As above with query_options() and top 'k'.
   ViewpointQueryResult query(const std::string& object, int k) const;
+  // The query settings of the service's options (top k, FOV range, DBSCAN), with candidates
+  // below p(object) 0.5 left out: the one place missions and POST /api/v1/viewpoints get them.
+  const ViewpointQueryOptions& query_options() const { return query_options_; }
 
   std::shared_ptr<const OccupancyGrid> map() const;
   // Persists 'grid' as the site's map, then uses it for queries; DbError on failure.
@@ -94,8 +101,9 @@ class GraphService {
 
   // wal_checkpoint(TRUNCATE); false when a reader kept it from completing.
   bool checkpoint();
-  // Runs 'work' with the file's mission store, serialized with every graph write (the file
-  // has one write connection, NOTES.md). 'work' must not call back into this object.
+  // Runs 'work' with the mission store of the file this service opened, serialized with every
+  // graph write (the file has one write connection, NOTES.md). 'work' must not call back into
+  // this object.
   void with_mission_store(const std::function<void(MissionStore&)>& work);
   SiteId site() const { return site_; }
   // The world the graph was built in (the simulated robot's).
@@ -121,8 +129,10 @@ class GraphService {
   SiteId site_;
   GraphId graph_id_;
 
-  std::mutex store_mutex_;  // Serializes writers; guards store_ and next_id_.
-  std::optional<GraphStore> store_;
+  GraphStore& store() { return file_->graphs(); }
+
+  std::mutex store_mutex_;  // Serializes every use of file_; guards next_id_.
+  std::optional<StoreFile> file_;
   NodeId next_id_ = 1;
 
   mutable std::shared_mutex graph_mutex_;  // Guards graph_, map_ and revision_.

@@ -150,6 +150,72 @@ TEST_F(RobotLinkTest, ADisconnectAbortsTheMissionAndAReconnectResumesService) {
   EXPECT_EQ(wait_for_mission(client, next_id, "canceled", seconds(10))["state"], "canceled");
 }
 
+TEST_F(RobotLinkTest, AMissionIsRefusedUntilTheConnectedRobotHasSentOdometry) {
+  ServerProcess server(config());
+  ApiClient client(server.port(), kToken);
+  StreamClient robot(server.port(), 0, "/api/v1/robot", kToken);
+  robot.send(hello("silent"));
+  ASSERT_EQ(robot.read(milliseconds(5000)).value()["op"], "welcome");
+  const json status = wait_robot(client, [](const json& s) { return s["connected"].get<bool>(); });
+  ASSERT_TRUE(status["connected"].get<bool>()) << status.dump();
+  ASSERT_TRUE(status["odometry_age_s"].is_null()) << status.dump();
+  // Connected but silent: refused with the reason (README), not accepted and aborted later.
+  const ApiResponse refused = client.post("/api/v1/missions", json{{"text", "view the stove"}});
+  EXPECT_EQ(refused.status, 409u) << refused.body;
+  EXPECT_EQ(refused.json()["error"]["code"], "robot_unavailable") << refused.body;
+  EXPECT_NE(refused.body.find("odometry"), std::string::npos) << refused.body;
+  EXPECT_TRUE(client.get("/api/v1/missions").json()["missions"].empty()) << "nothing was queued";
+
+  robot.send(odometry(1.0));
+  ASSERT_TRUE(ready(wait_robot(client, ready, seconds(5))));
+  const ApiResponse accepted = client.post("/api/v1/missions", json{{"text", "view the stove"}});
+  ASSERT_EQ(accepted.status, 202u) << accepted.body;
+  const int id = accepted.json()["id"].get<int>();
+  ASSERT_EQ(client.post("/api/v1/missions/" + std::to_string(id) + "/cancel", std::string()).status,
+            200u);
+  const json canceled = wait_for_mission(client, id, "canceled", seconds(10));
+  EXPECT_EQ(canceled["state"], "canceled") << canceled.dump(2);
+}
+
+TEST_F(RobotLinkTest, AQueuedMissionWaitsForAReconnectedRobotsOdometryInsteadOfAborting) {
+  ServerProcess server(config());
+  ApiClient client(server.port(), kToken);
+  const std::string path = "/api/v1/robot";
+  int first = 0;
+  int second = 0;
+  {
+    StreamClient robot(server.port(), 0, path, kToken);
+    robot.send(hello("robot-a"));
+    ASSERT_EQ(robot.read(milliseconds(5000)).value()["op"], "welcome");
+    robot.send(odometry(1.0));
+    ASSERT_TRUE(ready(wait_robot(client, ready, seconds(5))));
+    const ApiResponse a = client.post("/api/v1/missions", json{{"text", "view the stove"}});
+    ASSERT_EQ(a.status, 202u) << a.body;
+    first = a.json()["id"].get<int>();
+    ASSERT_EQ(wait_for_mission(client, first, "executing", seconds(10))["state"], "executing");
+    const ApiResponse b = client.post("/api/v1/missions", json{{"text", "view the tv"}});
+    ASSERT_EQ(b.status, 202u) << b.body;
+    EXPECT_EQ(b.json()["queue_position"], 1);
+    second = b.json()["id"].get<int>();
+  }  // robot-a goes away: the running mission is aborted, the queued one must not start yet.
+  EXPECT_EQ(wait_for_mission(client, first, "aborted", seconds(10))["state"], "aborted");
+  StreamClient robot(server.port(), 0, path, kToken);
+  robot.send(hello("robot-b"));
+  ASSERT_EQ(robot.read(milliseconds(5000)).value()["op"], "welcome");
+  ASSERT_TRUE(
+      wait_robot(client, [](const json& s) { return s["connected"].get<bool>(); })["connected"]
+          .get<bool>());
+  std::this_thread::sleep_for(milliseconds(1500));  // Several worker cycles without odometry.
+  const json waiting = client.get("/api/v1/missions/" + std::to_string(second)).json();
+  EXPECT_EQ(waiting["state"], "accepted") << waiting.dump(2);
+  robot.send(odometry(2.0));
+  EXPECT_EQ(wait_for_mission(client, second, "executing", seconds(10))["state"], "executing");
+  ASSERT_EQ(
+      client.post("/api/v1/missions/" + std::to_string(second) + "/cancel", std::string()).status,
+      200u);
+  EXPECT_EQ(wait_for_mission(client, second, "canceled", seconds(10))["state"], "canceled");
+}
+
 TEST_F(RobotLinkTest, ASecondRobotIsRefusedAndBadMessagesGetErrors) {
   ServerProcess server(config());
   ApiClient client(server.port(), kToken);

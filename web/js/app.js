@@ -5,6 +5,7 @@ import {CameraView} from './camera.js';
 import {drawHeatLegend} from './colors.js';
 import {deg} from './geometry.js';
 import {MapView} from './map_view.js';
+import {ACTIVE_STATES} from './mission_states.js';
 import {Missions, eventFromRow} from './missions.js';
 import {occupancyLayer, probabilityLayer} from './raster.js';
 import {Stream} from './stream.js';
@@ -53,7 +54,7 @@ const missions = new Missions({
     query.run(mission.object);
   },
   onHistory(mission) {
-    if (!['accepted', 'executing', 'canceling'].includes(mission.state)) loadProbabilityMap(mission.id);
+    if (!ACTIVE_STATES.has(mission.state)) loadProbabilityMap(mission.id);
   },
   onEvent(event) {
     if (event.goal) mapView.set({goal: event.goal});

@@ -1,8 +1,7 @@
 // DOM rendering of missions: the current mission's header, result, timeline; the past list.
 
 import {deg} from './geometry.js';
-
-export const ACTIVE_STATES = new Set(['accepted', 'executing', 'canceling']);
+import {ACTIVE_STATES} from './mission_states.js';
 
 const fmt = (v, digits, unit = '') => (typeof v === 'number' && Number.isFinite(v) ? `${v.toFixed(digits)}${unit}` : 'n/a');
 

@@ -2,10 +2,10 @@
 // list. Events come from the stream and from REST resyncs, and are merged by seq.
 
 import {api} from './api.js';
-import {ACTIVE_STATES, renderHeader, renderList, renderResult, renderTimeline} from './mission_render.js';
+import {renderHeader, renderList, renderResult, renderTimeline} from './mission_render.js';
+import {ACTIVE_STATES, TERMINAL_STATES} from './mission_states.js';
 
 const LIST_LIMIT = 20;
-const TERMINAL_TYPES = new Set(['succeeded', 'canceled', 'aborted']);
 
 // A stored event row {seq, mission_id, stamp, type, payload} in the stream's flat shape.
 export function eventFromRow(row) {
@@ -123,7 +123,7 @@ export class Missions {
       this.following = event.mission_id;  // Started elsewhere while nothing runs here: follow it.
       this.select(event.mission_id);
     }
-    const over = TERMINAL_TYPES.has(event.type) || (event.state && !ACTIVE_STATES.has(event.state));
+    const over = TERMINAL_STATES.has(event.type) || (event.state && !ACTIVE_STATES.has(event.state));
     if (over) this.ended(event.mission_id);
     else if (event.type === 'accepted') this.refreshList();
     return true;

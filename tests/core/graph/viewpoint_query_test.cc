@@ -107,6 +107,29 @@ TEST_F(ViewpointQueryTest, ProbabilityIsTheTwoPromptSoftmax) {
   }
 }
 
+TEST_F(ViewpointQueryTest, MinProbabilityLeavesOutClustersAndNoiseOfUnlikelyMatches) {
+  ViewpointQueryOptions o = options();
+  o.min_probability = 0.9;
+  ViewpointQuery query(map_, o);
+  // The object's views score near 1: both clusters stay.
+  EXPECT_EQ(query.run(graph_, {"test", object_, other_}).clusters.size(), 2u);
+  // A word no view shows, against an "else" prompt every view resembles: the top k are only
+  // the least bad matches, each with p(object) near 0.
+  std::mt19937 rng(5);
+  const std::vector<float> unseen = direction(5, 0.0, rng);
+  std::vector<float> everything(kDim, 0.0f);
+  everything[0] = everything[2] = 1.0f;
+  const ViewpointQueryResult r = query.run(graph_, {"test", unseen, everything});
+  EXPECT_EQ(r.top_k.size(), 14u) << "top_k is kept whole";
+  EXPECT_TRUE(r.clusters.empty());
+  EXPECT_TRUE(r.noise.empty());
+  o.min_probability = 0.0;
+  ViewpointQuery all(map_, o);
+  const ViewpointQueryResult kept = all.run(graph_, {"test", unseen, everything});
+  EXPECT_FALSE(kept.clusters.empty() && kept.noise.empty());
+  for (const ViewpointCluster& c : kept.clusters) EXPECT_LT(c.members.front().probability, 0.1);
+}
+
 TEST_F(ViewpointQueryTest, RefusesAQueryFromAnotherEmbeddingSpace) {
   ViewpointQuery query(map_, options());
   try {
@@ -140,6 +163,11 @@ TEST(ViewpointQueryOptionsTest, RejectsBadValues) {
   o = {};
   o.dbscan.eps = 0;
   EXPECT_THROW(o.validate(), std::invalid_argument);
+  for (const double p : {-0.1, 1.5, std::nan("")}) {
+    o = {};
+    o.min_probability = p;
+    EXPECT_THROW(o.validate(), std::invalid_argument) << p;
+  }
 }
 
 }  // namespace

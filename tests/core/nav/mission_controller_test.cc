@@ -81,19 +81,29 @@ TEST_F(MissionControllerTest, FindsAndCentresTheTelevision) {
 TEST_F(MissionControllerTest, EventsAreOrderedAndNameEveryPhase) {
   const Run r = run("oven", MissionOptions{});
   ASSERT_GE(r.events.size(), 4u);
-  EXPECT_EQ(r.events.front().type, "accepted");
+  // Accepting is the caller's: the controller's first event is its query phase, index 0.
+  EXPECT_EQ(r.events.front().kind, MissionEventKind::kPhase);
+  EXPECT_EQ(r.events.front().phase, MissionPhase::kQuery);
+  EXPECT_EQ(r.events.front().index, 0);
   for (std::size_t i = 1; i < r.events.size(); ++i) {
     EXPECT_EQ(r.events[i].index, r.events[i - 1].index + 1);
     EXPECT_GE(r.events[i].stamp_s, r.events[i - 1].stamp_s);
   }
   bool navigated_with_path = false;
   for (const MissionEvent& e : r.events) {
-    if (e.type == "phase" && e.phase == MissionPhase::kNavigate) {
+    if (e.kind == MissionEventKind::kPhase && e.phase == MissionPhase::kNavigate) {
       navigated_with_path = e.goal.has_value() && e.path.size() >= 2;
     }
   }
   EXPECT_TRUE(navigated_with_path);
-  EXPECT_EQ(r.events.back().type, std::string(to_string(r.result.state)));
+  EXPECT_EQ(r.events.back().kind, end_event(r.result.state));
+  // Only the last event carries the result, and it is the controller's own.
+  for (std::size_t i = 0; i + 1 < r.events.size(); ++i) EXPECT_FALSE(r.events[i].result);
+  ASSERT_TRUE(r.events.back().result.has_value());
+  EXPECT_EQ(r.events.back().result->state, r.result.state);
+  EXPECT_EQ(r.events.back().result->reason, r.result.reason);
+  EXPECT_EQ(r.events.back().result->viewpoints.size(), r.result.viewpoints.size());
+  EXPECT_DOUBLE_EQ(r.events.back().result->duration_s, r.result.duration_s);
 }
 
 TEST_F(MissionControllerTest, CancelStopsTheRobotAtOnce) {
@@ -102,7 +112,9 @@ TEST_F(MissionControllerTest, CancelStopsTheRobotAtOnce) {
   EXPECT_EQ(r.result.failure, MissionFailure::kCanceled);
   EXPECT_EQ(r.result.reason, "cancelled by the test");
   EXPECT_NEAR(r.result.duration_s, 3.1, 0.11);
-  EXPECT_EQ(r.events.back().type, "canceled");
+  EXPECT_EQ(r.events.back().kind, MissionEventKind::kCanceled);
+  ASSERT_TRUE(r.events.back().result.has_value());
+  EXPECT_EQ(r.events.back().result->failure, MissionFailure::kCanceled);
 }
 
 TEST_F(MissionControllerTest, TimesOutAfterItsDuration) {
