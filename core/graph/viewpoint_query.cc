@@ -34,6 +34,8 @@ void ViewpointQueryOptions::validate() const {
   const OptionChecks checks("ViewpointQueryOptions");
   checks.require(top_k >= 1, "top_k", top_k, ">= 1");
   checks.positive(logit_scale, "logit_scale");
+  checks.require(min_probability >= 0.0 && min_probability <= 1.0, "min_probability",
+                 min_probability, "in [0, 1]");
   dbscan.validate();
   fov.validate();
 }
@@ -119,6 +121,11 @@ ViewpointQueryResult ViewpointQuery::run(const PoseGraph& graph, const TextQuery
                      }
                      return a.confidence > b.confidence;
                    });
+  const double floor = options_.min_probability;
+  std::erase_if(result.clusters, [floor](const ViewpointCluster& c) {
+    return c.members.front().probability < floor;  // Members are in descending probability.
+  });
+  std::erase_if(result.noise, [floor](const ScoredNode& n) { return n.probability < floor; });
   return result;
 }
 
