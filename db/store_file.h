@@ -14,9 +14,9 @@ namespace vlpg {
 Database open_writer(const std::filesystem::path& path, const GraphStoreOptions& options);
 
 // The SQLite file of a home, opened once: the owner of its single write connection (every
-// write and checkpoint goes through it: NOTES.md, SQLite 3.40.1's WAL-reset caveat), which
-// hands out the stores over it, the graphs and maps and the missions. Not thread-safe: the
-// caller serializes every use of the file.
+// write and checkpoint goes through it: SQLite 3.40.1's WAL-reset caveat, docs/architecture.md
+// "Storage"), which hands out the stores over it, the graphs and maps and the missions. Not
+// thread-safe: the caller serializes every use of the file.
 class StoreFile {
  public:
   explicit StoreFile(const std::filesystem::path& path, const GraphStoreOptions& options = {});
