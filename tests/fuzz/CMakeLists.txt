@@ -28,8 +28,10 @@ set(VLPG_FUZZ_PROJECT_SOURCES
   core/geometry/angle.cc
   core/geometry/pose2.cc
   core/map/map_io.cc
+  core/map/map_limits.cc
   core/map/occupancy_grid.cc
   core/nav/mission_types.cc
+  core/options/option_checks.cc
   core/perception/clip/clip_preprocess.cc
   core/perception/clip/clip_text_normalizer.cc
   core/perception/clip/clip_tokenizer.cc
@@ -42,13 +44,16 @@ set(VLPG_FUZZ_PROJECT_SOURCES
   core/perception/image_decode.cc
   server/api/map_json.cc
   server/api/mission_json.cc
+  server/api/pose_json.cc
   server/foxglove/foxglove_protocol.cc
   server/http/api_error.cc
   server/http/base64.cc
   server/http/http_types.cc
   server/http/json_body.cc
   server/http/router.cc
+  server/http/origin_policy.cc
   server/http/static_files.cc
+  server/json/strict_object.cc
   server/robot/robot_protocol.cc
   server/world/world_json.cc
   server/world/world_spec_json.cc)

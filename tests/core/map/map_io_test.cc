@@ -277,9 +277,9 @@ TEST_F(MapIoTest, AnImageThatIsNotAFileIsNamed) {
 TEST_F(MapIoTest, APgmHeaderLargerThanItsFileIsRefused) {
   const fs::path yaml = write_yaml(kValidYaml);
   write("small.pgm", "P5\n60000 60000\n255\n\x01\x02");
-  expect_error(yaml, "image", "3600000000 pixels");
+  expect_error(yaml, "image", "60000 x 60000 pixels");
   write("small.pgm", "P2\n60000 60000\n255\n1 2");
-  expect_error(yaml, "image", "3600000000 pixels");
+  expect_error(yaml, "image", "60000 x 60000 pixels");
 }
 
 }  // namespace
