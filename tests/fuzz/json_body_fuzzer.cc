@@ -46,13 +46,25 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   http::HttpRequest request;
   request.method = "POST";
   request.body = std::string(vlpg::fuzz::as_text(data, size));
+  if (!request.body.empty()) {
+    // Without its media type a body is refused before it is read (a cross-site simple POST).
+    try {
+      http::parse_object_body(request);
+      vlpg::fuzz::check(false, "a body without Content-Type is refused");
+    } catch (const http::ApiError& e) {
+      vlpg::fuzz::check(e.status() == 415, "a body without Content-Type is 415");
+    }
+  }
+  request.content_type = "application/json";
   json body;
   try {
     body = http::parse_object_body(request);
   } catch (const http::ApiError& e) {
-    vlpg::fuzz::check(e.code() == "malformed_json", "a body that fails to parse is malformed_json");
+    // Not JSON (400 malformed_json), or a number literal beyond a double (422 non_finite).
+    vlpg::fuzz::check(e.code() == "malformed_json" || e.code() == "non_finite",
+                      "a body that fails to parse is malformed_json or non_finite");
     vlpg::fuzz::check(vlpg::fuzz::well_formed(http::error_response(e)),
-                      "malformed_json response is well formed");
+                      "the parse error's response is well formed");
     return 0;
   }
   vlpg::fuzz::check(body.is_object(), "parse_object_body returns an object");

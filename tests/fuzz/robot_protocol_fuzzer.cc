@@ -4,22 +4,21 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstdio>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <variant>
 
-#include "server/http/api_error.h"
 #include "server/robot/robot_protocol.h"
 #include "tests/fuzz/fuzz_util.h"
 
 namespace {
 
-namespace http = vlpg::server::http;
 namespace robot = vlpg::server::robot;
 using nlohmann::json;
 
 // The link answers a bad frame with {"op": "error", ...}: it must serialize and parse back.
-void check_error_reply(const http::ApiError& e) {
+void check_error_reply(const robot::RobotProtocolError& e) {
   const std::string reply = robot::to_json(robot::LinkError{e.code(), e.what(), e.field()}).dump();
   const robot::ServiceMessage parsed = robot::parse_service_message(reply);
   vlpg::fuzz::check(std::holds_alternative<robot::LinkError>(parsed),
@@ -35,7 +34,7 @@ void check_round_trip(const Message& message, Parse parse) {
   try {
     const auto again = parse(text);
     vlpg::fuzz::check(again.index() == message.index(), "a message parses back as its own op");
-  } catch (const http::ApiError& e) {
+  } catch (const robot::RobotProtocolError& e) {
     std::fprintf(stderr, "re-parse of %s failed: %s (%s)\n", text.c_str(), e.what(),
                  e.field().c_str());
     vlpg::fuzz::check(false, "a parsed message serializes to a frame that parses");
@@ -61,13 +60,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const robot::RobotMessage message = robot::parse_robot_message(text);
     check_robot_message(message);
     check_round_trip(message, robot::parse_robot_message);
-  } catch (const http::ApiError& e) {
+  } catch (const robot::RobotProtocolError& e) {
     check_error_reply(e);
   }
   try {
     const robot::ServiceMessage message = robot::parse_service_message(text);
     check_round_trip(message, robot::parse_service_message);
-  } catch (const http::ApiError& e) {
+  } catch (const robot::RobotProtocolError& e) {
     check_error_reply(e);
   }
   return 0;
