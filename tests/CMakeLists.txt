@@ -51,6 +51,11 @@ if(VLPG_DOCKER_COMPOSE)
            COMMAND ${VLPG_DOCKER_COMPOSE} -f ${PROJECT_SOURCE_DIR}/docker/compose.yaml config -q)
   set_tests_properties(docker_compose_config PROPERTIES LABELS lint)
 endif()
+# `.ci/run` runs exactly the README's test command: its last line must stand as a line there.
+add_test(NAME ci_runs_the_readme_test_command
+         COMMAND bash -c "grep -qxF -- \"$(tail -n 1 .ci/run)\" README.md"
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(ci_runs_the_readme_test_command PROPERTIES LABELS lint)
 add_test(NAME dockerfile_uses_install_deps
          COMMAND grep -c "install-deps.sh" ${PROJECT_SOURCE_DIR}/docker/Dockerfile)
 set_tests_properties(dockerfile_uses_install_deps PROPERTIES LABELS lint
