@@ -1,5 +1,6 @@
 # vlpg_core: the method as a pure library (Eigen, OpenCV, NLopt, zlib, the standard library only).
 # zlib (zlib1g-dev) reads CLIP's gzip-compressed BPE merges list.
+# xxhash.h (libxxhash-dev, used header-only) hashes the CLIP weights file for the encoder id.
 find_package(ZLIB REQUIRED)
 file(GLOB_RECURSE VLPG_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_library(vlpg_core STATIC ${VLPG_CORE_SOURCES})

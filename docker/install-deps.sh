@@ -5,7 +5,7 @@ set -euo pipefail
 
 packages=(
   build-essential cmake pkg-config git ca-certificates
-  libeigen3-dev zlib1g-dev
+  libeigen3-dev zlib1g-dev libxxhash-dev
   libopencv-core-dev libopencv-imgproc-dev libopencv-imgcodecs-dev
   libnlopt-cxx-dev
   libsqlite3-dev sqlite3

@@ -36,6 +36,7 @@ set(VLPG_FUZZ_PROJECT_SOURCES
   core/perception/clip/clip_text_normalizer.cc
   core/perception/clip/clip_tokenizer.cc
   core/perception/clip/html_unescape.cc
+  core/perception/clip/mapped_file.cc
   core/perception/clip/pil_bicubic_resize.cc
   core/perception/clip/safetensors.cc
   core/perception/clip/unicode_class.cc

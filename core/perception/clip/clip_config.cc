@@ -19,7 +19,7 @@ int count_blocks(const TensorMap& weights, const std::string& prefix) {
 }
 
 int dim(const TensorMap& weights, const std::string& name, size_t axis) {
-  const Tensor& tensor = weights.at(name);
+  const TensorView& tensor = weights.at(name);
   if (tensor.shape.size() <= axis) {
     throw ClipConfigError(weights.source() + ": tensor '" + name + "' has " +
                           std::to_string(tensor.shape.size()) + " axes, needs more than " +

@@ -2,8 +2,14 @@
 
 #include <cstdio>
 #include <fstream>
+#include <memory>
+#include <new>
 #include <stdexcept>
 #include <utility>
+
+// Header-only: the hash is compiled in, so the binary needs no libxxhash at run time.
+#define XXH_INLINE_ALL
+#include <xxhash.h>
 
 #include "core/perception/clip/clip_preprocess.h"
 
@@ -19,39 +25,54 @@ std::vector<float> unit(const Eigen::VectorXf& v) {
   return std::vector<float>(n.data(), n.data() + n.size());
 }
 
-std::string clip_id(const std::string& arch, uint64_t hash) {
-  char hex[17];
-  std::snprintf(hex, sizeof(hex), "%016llx", static_cast<unsigned long long>(hash));
-  return "clip:" + arch + ":" + hex;
+// Reads the file at 'path' in chunks, handing each to 'consume'.
+template <typename Consume>
+void read_chunks(const std::filesystem::path& path, Consume consume) {
+  std::ifstream file(path, std::ios::binary);
+  if (!file) throw std::runtime_error(path.string() + ": cannot open for hashing");
+  std::vector<char> buffer(kHashChunkBytes);
+  while (file) {
+    file.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+    consume(buffer.data(), static_cast<size_t>(file.gcount()));
+  }
+  if (file.bad()) throw std::runtime_error(path.string() + ": read failed while hashing");
 }
 
 }  // namespace
 
+std::string clip_encoder_id(const std::string& arch, uint64_t xxh3) {
+  char hex[17];
+  std::snprintf(hex, sizeof(hex), "%016llx", static_cast<unsigned long long>(xxh3));
+  return "clip:" + arch + ":xxh3-" + hex;
+}
+
+uint64_t xxh3_file_hash(const std::filesystem::path& path) {
+  const std::unique_ptr<XXH3_state_t, decltype(&XXH3_freeState)> state(XXH3_createState(),
+                                                                       &XXH3_freeState);
+  if (!state || XXH3_64bits_reset(state.get()) != XXH_OK) throw std::bad_alloc();
+  read_chunks(path,
+              [&](const char* data, size_t size) { XXH3_64bits_update(state.get(), data, size); });
+  return XXH3_64bits_digest(state.get());
+}
+
 uint64_t fnv1a_file_hash(const std::filesystem::path& path) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file) throw std::runtime_error(path.string() + ": cannot open for hashing");
-  std::vector<char> buffer(kHashChunkBytes);
   uint64_t hash = kFnvOffsetBasis;
-  while (file) {
-    file.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
-    const auto count = static_cast<size_t>(file.gcount());
-    for (size_t i = 0; i < count; ++i) {
-      hash = (hash ^ static_cast<unsigned char>(buffer[i])) * kFnvPrime;
-    }
-  }
-  if (file.bad()) throw std::runtime_error(path.string() + ": read failed while hashing");
+  read_chunks(path, [&](const char* data, size_t size) {
+    for (size_t i = 0; i < size; ++i)
+      hash = (hash ^ static_cast<unsigned char>(data[i])) * kFnvPrime;
+  });
   return hash;
 }
 
 ClipEncoder::ClipEncoder(const ClipEncoderOptions& options)
     : model_(ClipModel::load(options.weights, options.model)),
       tokenizer_(ClipTokenizer::load(options.vocab)),
-      id_(clip_id(model_.config().arch(), fnv1a_file_hash(options.weights))) {}
+      id_(clip_encoder_id(model_.config().arch(), xxh3_file_hash(options.weights))) {}
 
 ClipEncoder::ClipEncoder(ClipModel model, ClipTokenizer tokenizer, uint64_t weights_hash)
     : model_(std::move(model)),
       tokenizer_(std::move(tokenizer)),
-      id_(clip_id(model_.config().arch(), weights_hash)) {}
+      id_(clip_encoder_id(model_.config().arch(), weights_hash)) {}
 
 std::vector<float> ClipEncoder::encode_text(std::string_view text) const {
   return unit(model_.encode_text(tokenizer_.tokenize(text, model_.config().context_length)));

@@ -30,7 +30,8 @@ class ClipEncoder : public Encoder {
   ClipEncoder(ClipModel model, ClipTokenizer tokenizer, uint64_t weights_hash);
 
   int dim() const override { return model_.config().embed_dim; }
-  // "clip:<arch>:<16 hex digits of the weights file's FNV-1a hash>".
+  // "clip:<arch>:xxh3-<16 hex digits of the weights file's XXH3-64 hash>". Ids before the
+  // "xxh3-" tag held the file's FNV-1a hash (docs/clip_performance.md tells how to migrate).
   std::string id() const override { return id_; }
   std::vector<float> encode_text(std::string_view text) const override;
   std::vector<float> encode_image(const cv::Mat& image) const override;
@@ -44,9 +45,18 @@ class ClipEncoder : public Encoder {
   std::string id_;
 };
 
-// The 64-bit FNV-1a hash of the bytes of the file at 'path': an identity check that tells weight
-// files apart, not a security measure. Throws std::runtime_error if the file cannot be read.
+// The XXH3-64 hash (seed 0) of the bytes of the file at 'path': an identity check that tells
+// weight files apart, not a security measure. Throws std::runtime_error if the file cannot be
+// read.
+uint64_t xxh3_file_hash(const std::filesystem::path& path);
+
+// The 64-bit FNV-1a hash of the file at 'path', which encoder ids held before "xxh3-": kept to
+// name a database's old id when migrating it (it reads a byte per step, ~1 s per 500 MB).
+// Throws std::runtime_error if the file cannot be read.
 uint64_t fnv1a_file_hash(const std::filesystem::path& path);
+
+// The encoder id of CLIP weights of architecture 'arch' whose file hashes to 'xxh3'.
+std::string clip_encoder_id(const std::string& arch, uint64_t xxh3);
 
 }  // namespace vlpg
 

@@ -98,7 +98,9 @@ void multiply_columns(const RowMatrix& x, const RowMatrix& weight, int begin, in
   }
 }
 
-int64_t element_count(const Tensor& tensor) { return static_cast<int64_t>(tensor.values.size()); }
+int64_t element_count(const TensorView& tensor) {
+  return static_cast<int64_t>(tensor.values.size());
+}
 
 void check_size(const TensorMap& weights, const std::string& name, int64_t expected) {
   const int64_t actual = element_count(weights.at(name));
@@ -187,12 +189,17 @@ RowMatrix multi_head_attention(const Eigen::Ref<const RowMatrix>& q,
 
 RowMatrix load_matrix(const TensorMap& weights, const std::string& name, int rows, int cols) {
   check_size(weights, name, int64_t{rows} * cols);
-  return Eigen::Map<const RowMatrix>(weights.at(name).values.data(), rows, cols);
+  RowMatrix matrix = Eigen::Map<const RowMatrix>(weights.at(name).values.data(), rows, cols);
+  weights.release(name);
+  return matrix;
 }
 
 Eigen::RowVectorXf load_vector(const TensorMap& weights, const std::string& name, int size) {
   check_size(weights, name, size);
-  return Eigen::Map<const Eigen::RowVectorXf>(weights.at(name).values.data(), size);
+  Eigen::RowVectorXf vector =
+      Eigen::Map<const Eigen::RowVectorXf>(weights.at(name).values.data(), size);
+  weights.release(name);
+  return vector;
 }
 
 Linear load_linear(const TensorMap& weights, const std::string& prefix, int in, int out,

@@ -1,16 +1,21 @@
 #include "core/perception/clip/safetensors.h"
 
+#include <bit>
 #include <cassert>
 #include <cstring>
-#include <fstream>
-#include <iterator>
+#include <set>
 #include <sstream>
 #include <utility>
+
+#include "core/perception/clip/mapped_file.h"
 
 namespace vlpg {
 namespace {
 
 using Reason = SafetensorsError::Reason;
+
+// F32 values are copied, or viewed in place, as the host's floats.
+static_assert(std::endian::native == std::endian::little, "safetensors data is little-endian");
 
 constexpr int kMaxJsonDepth = 64;  // Nesting allowed inside "__metadata__".
 
@@ -249,16 +254,11 @@ float half_to_float(uint16_t h) {
 // Decodes 'count' little-endian elements of 'dtype' at 'data' into float32.
 std::vector<float> decode(const std::string& dtype, const char* data, int64_t count) {
   std::vector<float> values(static_cast<size_t>(count));
-  const auto* bytes = reinterpret_cast<const unsigned char*>(data);
   if (dtype == "F32") {
-    for (int64_t i = 0; i < count; ++i) {
-      const unsigned char* b = bytes + 4 * i;
-      const uint32_t bits =
-          uint32_t{b[0]} | uint32_t{b[1]} << 8 | uint32_t{b[2]} << 16 | uint32_t{b[3]} << 24;
-      std::memcpy(&values[i], &bits, sizeof(float));
-    }
+    std::memcpy(values.data(), data, values.size() * sizeof(float));  // Little-endian host.
     return values;
   }
+  const auto* bytes = reinterpret_cast<const unsigned char*>(data);
   const bool bf16 = dtype == "BF16";  // BF16 is the upper half of a float32.
   for (int64_t i = 0; i < count; ++i) {
     const auto half = static_cast<uint16_t>(bytes[2 * i] | bytes[2 * i + 1] << 8);
@@ -293,35 +293,17 @@ int64_t element_count(const std::vector<int64_t>& shape) {
   return count;
 }
 
-}  // namespace
+// A validated tensor of the file: its dtype, shape and bytes.
+struct FileTensor {
+  std::string name;
+  std::string dtype;
+  std::vector<int64_t> shape;
+  const char* data;
+  int64_t count;
+};
 
-SafetensorsError::SafetensorsError(Reason reason, const std::string& message)
-    : std::runtime_error(message), reason_(reason) {}
-
-void TensorMap::insert(const std::string& name, Tensor tensor) {
-  assert(element_count(tensor.shape) == static_cast<int64_t>(tensor.values.size()));
-  tensors_[name] = std::move(tensor);
-}
-
-const Tensor& TensorMap::at(const std::string& name) const {
-  const auto it = tensors_.find(name);
-  if (it == tensors_.end()) {
-    throw SafetensorsError(Reason::kMissingTensor, source_ + ": no tensor '" + name + "'");
-  }
-  return it->second;
-}
-
-const Tensor& TensorMap::at(const std::string& name, const std::vector<int64_t>& shape) const {
-  const Tensor& tensor = at(name);
-  if (tensor.shape != shape) {
-    throw SafetensorsError(Reason::kShapeMismatch, source_ + ": tensor '" + name + "' has shape " +
-                                                       shape_string(tensor.shape) + ", expected " +
-                                                       shape_string(shape));
-  }
-  return tensor;
-}
-
-TensorMap parse_safetensors(std::string_view bytes, const std::string& source) {
+// The tensors of the safetensors content 'bytes', each checked to fit the data section.
+std::vector<FileTensor> parse_tensors(std::string_view bytes, const std::string& source) {
   if (bytes.size() < 8) {
     throw SafetensorsError(Reason::kTruncated, source + ": " + std::to_string(bytes.size()) +
                                                    " bytes, fewer than the 8-byte header length");
@@ -336,7 +318,8 @@ TensorMap parse_safetensors(std::string_view bytes, const std::string& source) {
   }
   const std::string_view header = bytes.substr(8, header_size);
   const std::string_view data = bytes.substr(8 + header_size);
-  TensorMap map(source);
+  std::vector<FileTensor> tensors;
+  std::set<std::string> names;
   for (auto& [name, entry] : HeaderParser(header, source).parse()) {
     const int64_t size = dtype_size(entry.dtype, source, name);
     const int64_t count = element_count(entry.shape);
@@ -348,22 +331,76 @@ TensorMap parse_safetensors(std::string_view bytes, const std::string& source) {
                                  entry.dtype + " shape " + shape_string(entry.shape) +
                                  " do not fit " + std::to_string(data.size()) + " data bytes");
     }
-    if (map.contains(name)) {
+    if (!names.insert(name).second) {
       throw SafetensorsError(Reason::kMalformedHeader, source + ": tensor '" + name + "' repeated");
     }
-    map.insert(name, Tensor{entry.shape, decode(entry.dtype, data.data() + begin, count)});
+    tensors.push_back({name, entry.dtype, entry.shape, data.data() + begin, count});
+  }
+  return tensors;
+}
+
+}  // namespace
+
+SafetensorsError::SafetensorsError(Reason reason, const std::string& message)
+    : std::runtime_error(message), reason_(reason) {}
+
+void TensorMap::insert(const std::string& name, Tensor tensor) {
+  assert(element_count(tensor.shape) == static_cast<int64_t>(tensor.values.size()));
+  auto values = std::make_shared<const std::vector<float>>(std::move(tensor.values));
+  tensors_[name] = TensorView{std::move(tensor.shape), std::span<const float>(*values)};
+  owned_.push_back(std::move(values));
+}
+
+void TensorMap::insert_view(const std::string& name, std::vector<int64_t> shape,
+                            std::span<const float> values) {
+  tensors_[name] = TensorView{std::move(shape), values};
+}
+
+const TensorView& TensorMap::at(const std::string& name) const {
+  const auto it = tensors_.find(name);
+  if (it == tensors_.end()) {
+    throw SafetensorsError(Reason::kMissingTensor, source_ + ": no tensor '" + name + "'");
+  }
+  return it->second;
+}
+
+const TensorView& TensorMap::at(const std::string& name, const std::vector<int64_t>& shape) const {
+  const TensorView& tensor = at(name);
+  if (tensor.shape != shape) {
+    throw SafetensorsError(Reason::kShapeMismatch, source_ + ": tensor '" + name + "' has shape " +
+                                                       shape_string(tensor.shape) + ", expected " +
+                                                       shape_string(shape));
+  }
+  return tensor;
+}
+
+void TensorMap::release(const std::string& name) const {
+  if (!file_) return;
+  const std::span<const float> values = at(name).values;
+  file_->release(values.data(), values.size_bytes());
+}
+
+TensorMap parse_safetensors(std::string_view bytes, const std::string& source) {
+  TensorMap map(source);
+  for (FileTensor& t : parse_tensors(bytes, source)) {
+    map.insert(t.name, Tensor{std::move(t.shape), decode(t.dtype, t.data, t.count)});
   }
   return map;
 }
 
 TensorMap read_safetensors(const std::filesystem::path& path) {
-  std::ifstream file(path, std::ios::binary);
-  if (!file) {
-    throw SafetensorsError(Reason::kUnreadable, path.string() + ": cannot open for reading");
+  auto file = std::make_shared<const MappedFile>(path);
+  TensorMap map(path.string());
+  for (FileTensor& t : parse_tensors(file->bytes(), path.string())) {
+    if (t.dtype == "F32" && reinterpret_cast<uintptr_t>(t.data) % alignof(float) == 0) {
+      map.insert_view(t.name, std::move(t.shape),
+                      {reinterpret_cast<const float*>(t.data), static_cast<size_t>(t.count)});
+    } else {  // Converted, or copied to an aligned place (a writer that did not pad the header).
+      map.insert(t.name, Tensor{std::move(t.shape), decode(t.dtype, t.data, t.count)});
+    }
   }
-  const std::string bytes((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
-  if (file.bad()) throw SafetensorsError(Reason::kUnreadable, path.string() + ": read failed");
-  return parse_safetensors(bytes, path.string());
+  map.file_ = std::move(file);
+  return map;
 }
 
 }  // namespace vlpg

@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <filesystem>
 #include <map>
+#include <memory>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -37,32 +39,55 @@ struct Tensor {
   std::vector<float> values;
 };
 
-// Named tensors from one source (a file or tensors built in memory).
+// A tensor held by a TensorMap: its shape and float32 values, which the map owns or which view
+// the memory-mapped file the map keeps open.
+struct TensorView {
+  std::vector<int64_t> shape;
+  std::span<const float> values;
+};
+
+class MappedFile;
+
+// Named tensors from one source (a file or tensors built in memory). Copies share the values.
 class TensorMap {
  public:
   explicit TensorMap(std::string source) : source_(std::move(source)) {}
 
-  // Adds 'tensor' as 'name'; asserts that values match the shape.
+  // Adds 'tensor' as 'name' (replacing one of that name); asserts that values match the shape.
   void insert(const std::string& name, Tensor tensor);
   bool contains(const std::string& name) const { return tensors_.count(name) > 0; }
   // The tensor 'name'; throws SafetensorsError(kMissingTensor) naming the source and tensor.
-  const Tensor& at(const std::string& name) const;
+  const TensorView& at(const std::string& name) const;
   // The tensor 'name', checked to have 'shape'; throws kMissingTensor or kShapeMismatch.
-  const Tensor& at(const std::string& name, const std::vector<int64_t>& shape) const;
-  const std::map<std::string, Tensor>& tensors() const { return tensors_; }
+  const TensorView& at(const std::string& name, const std::vector<int64_t>& shape) const;
+  const std::map<std::string, TensorView>& tensors() const { return tensors_; }
   const std::string& source() const { return source_; }
 
+  // Tells the map that the caller has copied tensor 'name' out: the pages of a mapped file that
+  // hold it leave this process's memory (they are read back from the file if it is used again),
+  // so a model built tensor by tensor never holds two copies of its weights. Owned values stay.
+  void release(const std::string& name) const;
+
  private:
+  friend TensorMap read_safetensors(const std::filesystem::path& path);
+  void insert_view(const std::string& name, std::vector<int64_t> shape,
+                   std::span<const float> values);
+
   std::string source_;
-  std::map<std::string, Tensor> tensors_;
+  std::map<std::string, TensorView> tensors_;
+  std::vector<std::shared_ptr<const std::vector<float>>> owned_;  // Values of insert().
+  std::shared_ptr<const MappedFile> file_;  // The mapping views point into, if any.
 };
 
 // Reads the .safetensors file at 'path': an 8-byte little-endian header length, a JSON header
 // mapping names to dtype/shape/data_offsets ("__metadata__" is skipped), then little-endian data.
-// F16 and BF16 tensors are converted to float32. Throws SafetensorsError.
+// The file is memory-mapped: aligned F32 tensors view it (nothing is read until used), F16 and
+// BF16 tensors are converted to float32. The file must not be truncated while the map lives.
+// Throws SafetensorsError.
 TensorMap read_safetensors(const std::filesystem::path& path);
 
-// As read_safetensors, from the whole file content 'bytes'; 'source' names it in errors.
+// As read_safetensors, from the whole file content 'bytes' (copied: the map owns its values);
+// 'source' names it in errors.
 TensorMap parse_safetensors(std::string_view bytes, const std::string& source);
 
 }  // namespace vlpg

@@ -9,6 +9,9 @@
 #include <regex>
 #include <string>
 
+#define XXH_INLINE_ALL  // The test computes the reference hash with the same header.
+#include <xxhash.h>
+
 namespace vlpg {
 namespace {
 
@@ -36,8 +39,10 @@ cv::Mat test_frame() {
 TEST(ClipEncoderTest, IdNamesTheArchitectureAndTheWeights) {
   const ClipEncoder vit(tiny_options("vit"));
   const ClipEncoder resnet(tiny_options("resnet"));
-  EXPECT_TRUE(std::regex_match(vit.id(), std::regex("clip:vit:[0-9a-f]{16}"))) << vit.id();
-  EXPECT_TRUE(std::regex_match(resnet.id(), std::regex("clip:resnet:[0-9a-f]{16}"))) << resnet.id();
+  EXPECT_TRUE(std::regex_match(vit.id(), std::regex("clip:vit:xxh3-[0-9a-f]{16}"))) << vit.id();
+  EXPECT_TRUE(std::regex_match(resnet.id(), std::regex("clip:resnet:xxh3-[0-9a-f]{16}")))
+      << resnet.id();
+  EXPECT_EQ(vit.id(), clip_encoder_id("vit", xxh3_file_hash(tiny_options("vit").weights)));
   EXPECT_EQ(vit.id(), ClipEncoder(tiny_options("vit")).id());
   EXPECT_EQ(vit.dim(), 32);
 }
@@ -81,6 +86,19 @@ TEST(ClipEncoderTest, RejectsMissingFiles) {
   options = tiny_options("vit");
   options.weights = kClipDir + "absent.safetensors";
   EXPECT_THROW(ClipEncoder{options}, SafetensorsError);
+}
+
+TEST(Xxh3FileHashTest, MatchesTheXxh3TestVectorAndHashesAcrossChunks) {
+  const std::string path = ::testing::TempDir() + "/xxh3_input";
+  std::ofstream(path, std::ios::binary) << "";
+  EXPECT_EQ(xxh3_file_hash(path), 0x2d06800538d394c2ull);  // XXH3_64bits of no bytes, seed 0.
+  // 3.5 MiB read in 1 MiB chunks hashes as the whole buffer at once.
+  std::string bytes(7 << 19, '\0');
+  for (size_t i = 0; i < bytes.size(); ++i) bytes[i] = static_cast<char>(i * 2654435761u >> 24);
+  std::ofstream(path, std::ios::binary) << bytes;
+  EXPECT_EQ(xxh3_file_hash(path), XXH3_64bits(bytes.data(), bytes.size()));
+  EXPECT_THROW(xxh3_file_hash(::testing::TempDir() + "/absent"), std::runtime_error);
+  EXPECT_EQ(clip_encoder_id("vit", 0x2d06800538d394c2ull), "clip:vit:xxh3-2d06800538d394c2");
 }
 
 TEST(Fnv1aFileHashTest, MatchesTheFnv1aTestVectors) {

@@ -7,6 +7,8 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,6 +29,25 @@ std::string float_bytes(const std::vector<float>& values) {
   std::string data(values.size() * 4, '\0');
   std::memcpy(data.data(), values.data(), data.size());  // x86-64 is little-endian.
   return data;
+}
+
+std::vector<float> values_of(const TensorView& tensor) {
+  return {tensor.values.begin(), tensor.values.end()};
+}
+
+// This process's resident memory in KiB (VmRSS of /proc/self/status).
+long resident_kib() {
+  std::ifstream status("/proc/self/status");
+  std::string key;
+  long value = 0;
+  while (status >> key) {
+    if (key == "VmRSS:") {
+      status >> value;
+      return value;
+    }
+    status.ignore(1 << 16, '\n');
+  }
+  return -1;
 }
 
 class SafetensorsTest : public ::testing::Test {
@@ -64,11 +85,11 @@ TEST_F(SafetensorsTest, ReadsAGoodFile) {
   const TensorMap map = read_safetensors(write(file_bytes(good_header_, good_data_)));
   EXPECT_EQ(map.tensors().size(), 4u);
   EXPECT_EQ(map.at("w").shape, (std::vector<int64_t>{2, 3}));
-  EXPECT_EQ(map.at("w").values, (std::vector<float>{1, 2, 3, 4, 5, -6}));
+  EXPECT_EQ(values_of(map.at("w")), (std::vector<float>{1, 2, 3, 4, 5, -6}));
   EXPECT_TRUE(map.at("s").shape.empty());
   EXPECT_FLOAT_EQ(map.at("s", {}).values[0], 4.605170f);
-  EXPECT_EQ(map.at("h").values, (std::vector<float>{1.0f, -2.0f, std::ldexp(1.0f, -24)}));
-  EXPECT_EQ(map.at("b").values, (std::vector<float>{1.5f}));
+  EXPECT_EQ(values_of(map.at("h")), (std::vector<float>{1.0f, -2.0f, std::ldexp(1.0f, -24)}));
+  EXPECT_EQ(values_of(map.at("b")), (std::vector<float>{1.5f}));
   EXPECT_FALSE(map.contains("__metadata__"));
 }
 
@@ -77,6 +98,54 @@ TEST_F(SafetensorsTest, ReadsTheTinyModel) {
       read_safetensors(std::string(VLPG_SHARED_DIR) + "/clip/tiny/vit.safetensors");
   EXPECT_EQ(map.at("visual.conv1.weight").shape, (std::vector<int64_t>{64, 3, 8, 8}));
   EXPECT_EQ(map.at("token_embedding.weight").values.size(), 49408u * 32u);
+}
+
+TEST_F(SafetensorsTest, ParsingBytesAndMappingTheFileAgree) {
+  const std::string bytes = file_bytes(good_header_, good_data_);
+  const TensorMap mapped = read_safetensors(write(bytes));
+  const TensorMap parsed = parse_safetensors(bytes, "bytes");
+  for (const auto& [name, tensor] : parsed.tensors()) {
+    EXPECT_EQ(mapped.at(name).shape, tensor.shape) << name;
+    EXPECT_EQ(values_of(mapped.at(name)), values_of(tensor)) << name;
+  }
+}
+
+TEST_F(SafetensorsTest, ReadsFloatsThatTheHeaderLeftUnaligned) {
+  // A 61-byte header puts the data at byte 69: no float32 view can point there, so it is copied.
+  std::string header = R"({"w":{"dtype":"F32","shape":[3],"data_offsets":[0,12]}})";
+  header += std::string(61 - header.size(), ' ');
+  const TensorMap map = read_safetensors(write(file_bytes(header, float_bytes({1.5f, -2, 3}))));
+  EXPECT_EQ(values_of(map.at("w")), (std::vector<float>{1.5f, -2, 3}));
+}
+
+TEST_F(SafetensorsTest, MappedValuesOutliveCopiesAndSurviveRelease) {
+  std::optional<TensorMap> map = read_safetensors(write(file_bytes(good_header_, good_data_)));
+  const TensorMap copy = *map;
+  map.reset();  // The copy keeps the mapping open.
+  copy.release("w");
+  EXPECT_EQ(values_of(copy.at("w")), (std::vector<float>{1, 2, 3, 4, 5, -6}));
+}
+
+TEST_F(SafetensorsTest, ReleaseDropsTheMappedPagesFromResidentMemory) {
+  constexpr int kValues = 8 << 20;  // 32 MiB of float32.
+  std::string header = R"({"w":{"dtype":"F32","shape":[)" + std::to_string(kValues) +
+                       R"(],"data_offsets":[0,)" + std::to_string(4 * kValues) + "]}}";
+  header += std::string(-header.size() % 8, ' ');  // Aligned data, so the tensor is a view.
+  const std::filesystem::path path =
+      write(file_bytes(header, float_bytes(std::vector<float>(kValues, 0.5f))));
+  const TensorMap map = read_safetensors(path);
+  const long before = resident_kib();
+  double sum = 0.0;
+  for (const float v : map.at("w").values) sum += v;  // Touches every page.
+  EXPECT_EQ(sum, 0.5 * kValues);
+  const long touched = resident_kib();
+  map.release("w");
+  const long released = resident_kib();
+  std::cout << "VmRSS KiB: " << before << " mapped, " << touched << " read, " << released
+            << " released\n";
+  EXPECT_GT(touched - before, 24 << 10);    // The pages became resident as they were read...
+  EXPECT_GT(touched - released, 24 << 10);  // ... and left with release().
+  EXPECT_EQ(map.at("w").values[kValues - 1], 0.5f);  // And are read back when used again.
 }
 
 TEST_F(SafetensorsTest, RejectsTruncatedFiles) {
