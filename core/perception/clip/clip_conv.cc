@@ -32,23 +32,24 @@ RowMatrix im2col(const Conv2d& conv, const FeatureMap& x, int out_height, int ou
 }  // namespace
 
 Conv2d load_conv_bn(const TensorMap& weights, const std::string& conv, const std::string& bn,
-                    int in, int out, int kernel, int stride, int padding) {
+                    int in, int out, int kernel, int stride, int padding, SimdLevel simd) {
   const int taps = kernel * kernel;
   const RowMatrix raw = load_matrix(weights, conv + ".weight", out, in * taps);  // (in, ky, kx)
   const Eigen::RowVectorXf gamma = load_vector(weights, bn + ".weight", out);
   const Eigen::RowVectorXf beta = load_vector(weights, bn + ".bias", out);
   const Eigen::RowVectorXf mean = load_vector(weights, bn + ".running_mean", out);
   const Eigen::RowVectorXf var = load_vector(weights, bn + ".running_var", out);
-  Conv2d result{{RowMatrix(out, taps * in), Eigen::RowVectorXf(out)}, in, kernel, stride, padding};
+  RowMatrix folded(out, taps * in);
+  Eigen::RowVectorXf bias(out);
   for (int o = 0; o < out; ++o) {
     const float scale = gamma[o] / std::sqrt(var[o] + kBatchNormEpsilon);
     for (int c = 0; c < in; ++c) {
-      for (int t = 0; t < taps; ++t) result.linear.weight(o, t * in + c) = raw(o, c * taps + t);
+      for (int t = 0; t < taps; ++t) folded(o, t * in + c) = raw(o, c * taps + t);
     }
-    result.linear.weight.row(o) *= scale;
-    result.linear.bias[o] = beta[o] - mean[o] * scale;
+    folded.row(o) *= scale;
+    bias[o] = beta[o] - mean[o] * scale;
   }
-  return result;
+  return Conv2d{{PackedMatrix(folded, simd), std::move(bias)}, in, kernel, stride, padding};
 }
 
 FeatureMap apply(const Conv2d& conv, const FeatureMap& x, int num_threads) {

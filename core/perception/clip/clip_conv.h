@@ -26,8 +26,9 @@ struct Conv2d {
 
 // Loads the bias-free conv "<conv>.weight" (out x in x k x k) and folds the BatchNorm
 // "<bn>.{weight,bias,running_mean,running_var}" (eps 1e-5) into it.
+// The folded weights are packed for the kernels of 'simd'.
 Conv2d load_conv_bn(const TensorMap& weights, const std::string& conv, const std::string& bn,
-                    int in, int out, int kernel, int stride, int padding);
+                    int in, int out, int kernel, int stride, int padding, SimdLevel simd);
 
 // 'conv' applied to 'x'.
 FeatureMap apply(const Conv2d& conv, const FeatureMap& x, int num_threads);

@@ -15,13 +15,14 @@ void ClipModelOptions::validate() const {
 
 ClipModel::ClipModel(const TensorMap& weights, const ClipModelOptions& options)
     : options_(validated(options)),
+      simd_(resolve_clip_simd_level(options.simd)),
       config_(infer_clip_config(weights, options.text_heads)),
-      text_(weights, config_),
+      text_(weights, config_, simd_),
       logit_scale_(std::exp(weights.at("logit_scale", {}).values[0])) {
   if (config_.vision_is_vit) {
-    vit_.emplace(weights, config_);
+    vit_.emplace(weights, config_, simd_);
   } else {
-    resnet_.emplace(weights, config_);
+    resnet_.emplace(weights, config_, simd_);
   }
 }
 

@@ -18,6 +18,9 @@ namespace vlpg {
 struct ClipModelOptions {
   int num_threads = 1;  // Threads per forward pass (GEMM columns and attention heads); >= 1.
   int text_heads = 0;   // Text attention heads; 0 infers transformer_width / 64 as build_model.
+  // The kernels' instruction set; kAuto: the VLPG_SIMD environment variable (scalar, avx2 or
+  // avx512) if set, else the best this CPU has. A level the CPU lacks is refused at load.
+  SimdLevel simd = SimdLevel::kAuto;
 
   // Throws std::invalid_argument naming the first field out of its range.
   void validate() const;
@@ -48,11 +51,14 @@ class ClipModel {
   // exp(logit_scale): the factor on cosine similarities in logits_per_image.
   float logit_scale() const { return logit_scale_; }
   const ClipConfig& config() const { return config_; }
+  // The instruction set the kernels run (resolved: never kAuto).
+  SimdLevel simd_level() const { return simd_; }
 
  private:
   void check_image(const ClipImage& image) const;
 
   ClipModelOptions options_;
+  SimdLevel simd_;
   ClipConfig config_;
   std::optional<ClipVisionTransformer> vit_;
   std::optional<ClipModifiedResNet> resnet_;

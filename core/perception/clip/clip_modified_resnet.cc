@@ -10,26 +10,29 @@ constexpr int kExpansion = 4;  // Bottleneck output channels per plane, as in Re
 
 }  // namespace
 
-ClipModifiedResNet::ClipModifiedResNet(const TensorMap& weights, const ClipConfig& config)
+ClipModifiedResNet::ClipModifiedResNet(const TensorMap& weights, const ClipConfig& config,
+                                       SimdLevel simd)
     : grid_(config.image_resolution / 32), heads_(config.vision_heads) {
   const int width = config.vision_width;
-  stem_.push_back(load_conv_bn(weights, "visual.conv1", "visual.bn1", 3, width / 2, 3, 2, 1));
+  stem_.push_back(load_conv_bn(weights, "visual.conv1", "visual.bn1", 3, width / 2, 3, 2, 1, simd));
   stem_.push_back(
-      load_conv_bn(weights, "visual.conv2", "visual.bn2", width / 2, width / 2, 3, 1, 1));
-  stem_.push_back(load_conv_bn(weights, "visual.conv3", "visual.bn3", width / 2, width, 3, 1, 1));
+      load_conv_bn(weights, "visual.conv2", "visual.bn2", width / 2, width / 2, 3, 1, 1, simd));
+  stem_.push_back(
+      load_conv_bn(weights, "visual.conv3", "visual.bn3", width / 2, width, 3, 1, 1, simd));
   int inplanes = width;
   for (int stage = 0; stage < 4; ++stage) {
     const int planes = width << stage;
     for (int i = 0; i < config.resnet_layers[stage]; ++i) {
       const std::string p = "visual.layer" + std::to_string(stage + 1) + "." + std::to_string(i);
       Bottleneck block{
-          load_conv_bn(weights, p + ".conv1", p + ".bn1", inplanes, planes, 1, 1, 0),
-          load_conv_bn(weights, p + ".conv2", p + ".bn2", planes, planes, 3, 1, 1),
-          load_conv_bn(weights, p + ".conv3", p + ".bn3", planes, planes * kExpansion, 1, 1, 0),
+          load_conv_bn(weights, p + ".conv1", p + ".bn1", inplanes, planes, 1, 1, 0, simd),
+          load_conv_bn(weights, p + ".conv2", p + ".bn2", planes, planes, 3, 1, 1, simd),
+          load_conv_bn(weights, p + ".conv3", p + ".bn3", planes, planes * kExpansion, 1, 1, 0,
+                       simd),
           (stage > 0 && i == 0) ? 2 : 1, std::nullopt};
       if (block.stride > 1 || inplanes != planes * kExpansion) {
         block.downsample = load_conv_bn(weights, p + ".downsample.0", p + ".downsample.1", inplanes,
-                                        planes * kExpansion, 1, 1, 0);
+                                        planes * kExpansion, 1, 1, 0, simd);
       }
       blocks_.push_back(std::move(block));
       inplanes = planes * kExpansion;
@@ -38,10 +41,10 @@ ClipModifiedResNet::ClipModifiedResNet(const TensorMap& weights, const ClipConfi
   const int embed = width * 32;
   positional_embedding_ =
       load_matrix(weights, "visual.attnpool.positional_embedding", 1 + grid_ * grid_, embed);
-  q_proj_ = load_linear(weights, "visual.attnpool.q_proj", embed, embed);
-  k_proj_ = load_linear(weights, "visual.attnpool.k_proj", embed, embed);
-  v_proj_ = load_linear(weights, "visual.attnpool.v_proj", embed, embed);
-  c_proj_ = load_linear(weights, "visual.attnpool.c_proj", embed, config.embed_dim);
+  q_proj_ = load_linear(weights, "visual.attnpool.q_proj", embed, embed, simd);
+  k_proj_ = load_linear(weights, "visual.attnpool.k_proj", embed, embed, simd);
+  v_proj_ = load_linear(weights, "visual.attnpool.v_proj", embed, embed, simd);
+  c_proj_ = load_linear(weights, "visual.attnpool.c_proj", embed, config.embed_dim, simd);
 }
 
 FeatureMap ClipModifiedResNet::forward(const Bottleneck& block, const FeatureMap& x,

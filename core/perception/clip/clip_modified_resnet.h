@@ -15,7 +15,7 @@ namespace vlpg {
 // stages that downsample by average pooling (anti-aliased), and an attention-pooling head.
 class ClipModifiedResNet {
  public:
-  ClipModifiedResNet(const TensorMap& weights, const ClipConfig& config);
+  ClipModifiedResNet(const TensorMap& weights, const ClipConfig& config, SimdLevel simd);
 
   // The unnormalised embedding of 'image' (config resolution, CLIP-normalised CHW).
   Eigen::VectorXf encode(const ClipImage& image, int num_threads) const;

@@ -5,16 +5,15 @@
 #include <functional>
 #include <string>
 
+#include "core/perception/clip/clip_gemm.h"
 #include "core/perception/clip/safetensors.h"
 
 namespace vlpg {
 
-// Activations: one row per token (or pixel), one column per channel.
-using RowMatrix = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-
-// y = x * weight^T + bias, PyTorch's nn.Linear; 'weight' is out x in, 'bias' may be empty.
+// y = x * weight^T + bias, PyTorch's nn.Linear; 'weight' is out x in (packed for the GEMM
+// kernels), 'bias' may be empty.
 struct Linear {
-  RowMatrix weight;
+  PackedMatrix weight;
   Eigen::RowVectorXf bias;
 };
 
@@ -46,9 +45,9 @@ RowMatrix multi_head_attention(const Eigen::Ref<const RowMatrix>& q,
 RowMatrix load_matrix(const TensorMap& weights, const std::string& name, int rows, int cols);
 // The tensor 'name' of 'weights', checked to have 'size' values, as a row vector.
 Eigen::RowVectorXf load_vector(const TensorMap& weights, const std::string& name, int size);
-// "<prefix>.weight" (out x in) and, if 'with_bias', "<prefix>.bias".
+// "<prefix>.weight" (out x in) packed for 'simd' and, if 'with_bias', "<prefix>.bias".
 Linear load_linear(const TensorMap& weights, const std::string& prefix, int in, int out,
-                   bool with_bias = true);
+                   SimdLevel simd, bool with_bias = true);
 // "<prefix>.weight" and "<prefix>.bias" of length 'width'.
 LayerNorm load_layer_norm(const TensorMap& weights, const std::string& prefix, int width);
 

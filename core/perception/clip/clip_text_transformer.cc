@@ -6,17 +6,21 @@
 
 namespace vlpg {
 
-ClipTextTransformer::ClipTextTransformer(const TensorMap& weights, const ClipConfig& config)
+ClipTextTransformer::ClipTextTransformer(const TensorMap& weights, const ClipConfig& config,
+                                         SimdLevel simd)
     : context_length_(config.context_length),
       token_embedding_(load_matrix(weights, "token_embedding.weight", config.vocab_size,
                                    config.transformer_width)),
       positional_embedding_(load_matrix(weights, "positional_embedding", config.context_length,
                                         config.transformer_width)),
       transformer_(weights, "transformer.", config.transformer_width, config.transformer_layers,
-                   config.transformer_heads),
+                   config.transformer_heads, simd),
       ln_final_(load_layer_norm(weights, "ln_final", config.transformer_width)),
-      text_projection_(
-          load_matrix(weights, "text_projection", config.transformer_width, config.embed_dim)) {}
+      text_projection_{PackedMatrix(load_matrix(weights, "text_projection",
+                                                config.transformer_width, config.embed_dim)
+                                        .transpose(),
+                                    simd),
+                       {}} {}
 
 Eigen::VectorXf ClipTextTransformer::encode(const std::vector<int>& tokens, int num_threads) const {
   if (static_cast<int>(tokens.size()) != context_length_) {
@@ -37,7 +41,7 @@ Eigen::VectorXf ClipTextTransformer::encode(const std::vector<int>& tokens, int 
   for (int i = 0; i <= end; ++i) x.row(i) = token_embedding_.row(tokens[i]);
   x += positional_embedding_.topRows(end + 1);
   x = transformer_.forward(std::move(x), true, num_threads);
-  return (apply(ln_final_, x.bottomRows(1)) * text_projection_).transpose();
+  return apply(text_projection_, apply(ln_final_, x.bottomRows(1)), num_threads).transpose();
 }
 
 }  // namespace vlpg

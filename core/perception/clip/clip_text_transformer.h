@@ -14,7 +14,7 @@ namespace vlpg {
 // token (the highest id, as the reference's argmax), and the text projection.
 class ClipTextTransformer {
  public:
-  ClipTextTransformer(const TensorMap& weights, const ClipConfig& config);
+  ClipTextTransformer(const TensorMap& weights, const ClipConfig& config, SimdLevel simd);
 
   // The unnormalised embedding of 'tokens' (context_length ids: start, BPE ids, end, zeros).
   // Only positions up to the end token are computed: the causal mask makes later ones irrelevant
@@ -27,7 +27,7 @@ class ClipTextTransformer {
   RowMatrix positional_embedding_;  // context x width.
   ClipTransformer transformer_;
   LayerNorm ln_final_;
-  RowMatrix text_projection_;  // width x embed_dim.
+  Linear text_projection_;  // embed_dim x width: text_projection transposed, no bias.
 };
 
 }  // namespace vlpg

@@ -5,18 +5,19 @@
 namespace vlpg {
 
 ClipTransformer::ClipTransformer(const TensorMap& weights, const std::string& prefix, int width,
-                                 int layers, int heads)
+                                 int layers, int heads, SimdLevel simd)
     : width_(width), heads_(heads) {
   for (int i = 0; i < layers; ++i) {
     const std::string p = prefix + "resblocks." + std::to_string(i) + ".";
     blocks_.push_back(ResidualAttentionBlock{
         load_layer_norm(weights, p + "ln_1", width),
-        Linear{load_matrix(weights, p + "attn.in_proj_weight", 3 * width, width),
-               load_vector(weights, p + "attn.in_proj_bias", 3 * width)},
-        load_linear(weights, p + "attn.out_proj", width, width),
+        Linear{
+            PackedMatrix(load_matrix(weights, p + "attn.in_proj_weight", 3 * width, width), simd),
+            load_vector(weights, p + "attn.in_proj_bias", 3 * width)},
+        load_linear(weights, p + "attn.out_proj", width, width, simd),
         load_layer_norm(weights, p + "ln_2", width),
-        load_linear(weights, p + "mlp.c_fc", width, 4 * width),
-        load_linear(weights, p + "mlp.c_proj", 4 * width, width)});
+        load_linear(weights, p + "mlp.c_fc", width, 4 * width, simd),
+        load_linear(weights, p + "mlp.c_proj", 4 * width, width, simd)});
   }
 }
 
@@ -41,7 +42,9 @@ RowMatrix ClipTransformer::forward(RowMatrix x, bool causal, int num_threads, in
 
 RowMatrix ClipTransformer::value_path(const RowMatrix& x, int layer, int num_threads) const {
   const ResidualAttentionBlock& block = blocks_[layer];
-  RowMatrix values = apply(block.ln_1, x) * block.in_proj.weight.bottomRows(width_).transpose();
+  RowMatrix qkv(x.rows(), 3 * width_);  // Only the value columns are computed.
+  block.in_proj.weight.multiply(apply(block.ln_1, x), 2 * width_, 3 * width_, qkv);
+  RowMatrix values = qkv.rightCols(width_);
   values.rowwise() += block.in_proj.bias.tail(width_);
   return apply(block.out_proj, values, num_threads);
 }

@@ -23,9 +23,10 @@ struct ResidualAttentionBlock {
 // The stack of residual attention blocks shared by the ViT image tower and the text tower.
 class ClipTransformer {
  public:
-  // Loads blocks "<prefix>resblocks.N." for N in [0, 'layers') of 'width' channels.
+  // Loads blocks "<prefix>resblocks.N." for N in [0, 'layers') of 'width' channels, packed
+  // for the kernels of 'simd'.
   ClipTransformer(const TensorMap& weights, const std::string& prefix, int width, int layers,
-                  int heads);
+                  int heads, SimdLevel simd);
 
   // Runs blocks [0, 'end_layer') over 'x' (tokens x width); 'causal' masks later tokens.
   RowMatrix forward(RowMatrix x, bool causal, int num_threads, int end_layer) const;

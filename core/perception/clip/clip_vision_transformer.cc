@@ -5,20 +5,26 @@
 
 namespace vlpg {
 
-ClipVisionTransformer::ClipVisionTransformer(const TensorMap& weights, const ClipConfig& config)
+ClipVisionTransformer::ClipVisionTransformer(const TensorMap& weights, const ClipConfig& config,
+                                             SimdLevel simd)
     : resolution_(config.image_resolution),
       patch_(config.vision_patch_size),
       grid_(config.image_resolution / config.vision_patch_size),
-      conv1_{load_matrix(weights, "visual.conv1.weight", config.vision_width, 3 * patch_ * patch_),
+      conv1_{PackedMatrix(load_matrix(weights, "visual.conv1.weight", config.vision_width,
+                                      3 * patch_ * patch_),
+                          simd),
              {}},
       class_embedding_(load_vector(weights, "visual.class_embedding", config.vision_width)),
       positional_embedding_(load_matrix(weights, "visual.positional_embedding", 1 + grid_ * grid_,
                                         config.vision_width)),
       ln_pre_(load_layer_norm(weights, "visual.ln_pre", config.vision_width)),
       transformer_(weights, "visual.transformer.", config.vision_width, config.vision_layers,
-                   config.vision_heads),
+                   config.vision_heads, simd),
       ln_post_(load_layer_norm(weights, "visual.ln_post", config.vision_width)),
-      proj_(load_matrix(weights, "visual.proj", config.vision_width, config.embed_dim)) {}
+      proj_{PackedMatrix(load_matrix(weights, "visual.proj", config.vision_width, config.embed_dim)
+                             .transpose(),
+                         simd),
+            {}} {}
 
 RowMatrix ClipVisionTransformer::embed(const ClipImage& image, int num_threads) const {
   assert(image.resolution == resolution_);
@@ -47,7 +53,7 @@ RowMatrix ClipVisionTransformer::embed(const ClipImage& image, int num_threads) 
 Eigen::VectorXf ClipVisionTransformer::encode(const ClipImage& image, int num_threads) const {
   const RowMatrix tokens = transformer_.forward(embed(image, num_threads), false, num_threads);
   const RowMatrix class_token = apply(ln_post_, tokens.topRows(1));
-  return (class_token * proj_).transpose();
+  return apply(proj_, class_token, num_threads).transpose();
 }
 
 RowMatrix ClipVisionTransformer::dense_features(const ClipImage& image, int num_threads) const {
@@ -56,7 +62,7 @@ RowMatrix ClipVisionTransformer::dense_features(const ClipImage& image, int num_
       transformer_.forward(embed(image, num_threads), false, num_threads, last);
   const RowMatrix values =
       transformer_.value_path(tokens.bottomRows(grid_ * grid_), last, num_threads);
-  return apply(ln_post_, values) * proj_;
+  return apply(proj_, apply(ln_post_, values), num_threads);
 }
 
 }  // namespace vlpg

@@ -14,7 +14,7 @@ namespace vlpg {
 // class token, projection into the joint space.
 class ClipVisionTransformer {
  public:
-  ClipVisionTransformer(const TensorMap& weights, const ClipConfig& config);
+  ClipVisionTransformer(const TensorMap& weights, const ClipConfig& config, SimdLevel simd);
 
   // The unnormalised embedding of 'image' (config resolution, CLIP-normalised CHW).
   Eigen::VectorXf encode(const ClipImage& image, int num_threads) const;
@@ -37,7 +37,7 @@ class ClipVisionTransformer {
   LayerNorm ln_pre_;
   ClipTransformer transformer_;
   LayerNorm ln_post_;
-  RowMatrix proj_;  // width x embed_dim.
+  Linear proj_;  // embed_dim x width: visual.proj transposed, no bias.
 };
 
 }  // namespace vlpg

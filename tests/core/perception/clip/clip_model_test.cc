@@ -1,6 +1,7 @@
 #include "core/perception/clip/clip_model.h"
 
 #include <gtest/gtest.h>
+#include <stdlib.h>
 
 #include <algorithm>
 #include <cmath>
@@ -103,6 +104,54 @@ TEST_P(ClipModelReferenceTest, ReproducesFeaturesAndLogits) {
 }
 
 INSTANTIATE_TEST_SUITE_P(TinyModels, ClipModelReferenceTest, ::testing::Values("vit", "resnet"));
+
+// Every kernel variant this CPU can run (CI's may pick only one by itself) gives the scalar
+// kernels' embeddings and dense features on the same inputs.
+TEST_P(ClipModelReferenceTest, EveryKernelVariantAgrees) {
+  const nlohmann::json reference = read_reference(GetParam());
+  const std::string path = kTinyDir + GetParam() + ".safetensors";
+  ClipModelOptions options{1, kTinyTextHeads};
+  options.simd = SimdLevel::kScalar;
+  const ClipModel scalar = ClipModel::load(path, options);
+  const ClipImage image = image_from(reference["images_nchw"][0]);
+  const std::vector<int> tokens = reference["tokens"][0].get<std::vector<int>>();
+  int variants = 0;
+  for (const SimdLevel level : {SimdLevel::kAvx2, SimdLevel::kAvx512}) {
+    if (!simd_level_supported(level)) continue;
+    options.simd = level;
+    const ClipModel model = ClipModel::load(path, options);
+    EXPECT_EQ(model.simd_level(), level);
+    EXPECT_LE((model.encode_image(image) - scalar.encode_image(image)).cwiseAbs().maxCoeff(), 1e-5f)
+        << simd_level_name(level);
+    EXPECT_LE((model.encode_text(tokens) - scalar.encode_text(tokens)).cwiseAbs().maxCoeff(), 1e-5f)
+        << simd_level_name(level);
+    EXPECT_LE((model.dense_features(image) - scalar.dense_features(image)).cwiseAbs().maxCoeff(),
+              1e-5f)
+        << simd_level_name(level);
+    ++variants;
+  }
+  std::cout << GetParam() << ": " << variants << " SIMD variants checked against scalar\n";
+}
+
+// VLPG_SIMD forces a level when the options leave it to kAuto, and a name the CPU cannot run (or
+// no level's name at all) is refused at load.
+TEST(ClipModelTest, TheEnvironmentForcesAKernelVariant) {
+  const std::string path = kTinyDir + "vit.safetensors";
+  ::setenv("VLPG_SIMD", "scalar", 1);
+  EXPECT_EQ(ClipModel::load(path, {1, kTinyTextHeads}).simd_level(), SimdLevel::kScalar);
+  ::setenv("VLPG_SIMD", "sse9", 1);
+  EXPECT_THROW(ClipModel::load(path, {1, kTinyTextHeads}), std::invalid_argument);
+  for (const SimdLevel level : {SimdLevel::kAvx2, SimdLevel::kAvx512}) {
+    ::setenv("VLPG_SIMD", simd_level_name(level), 1);
+    if (simd_level_supported(level)) {
+      EXPECT_EQ(ClipModel::load(path, {1, kTinyTextHeads}).simd_level(), level);
+    } else {
+      EXPECT_THROW(ClipModel::load(path, {1, kTinyTextHeads}), std::invalid_argument);
+    }
+  }
+  ::unsetenv("VLPG_SIMD");
+  EXPECT_EQ(ClipModel::load(path, {1, kTinyTextHeads}).simd_level(), best_simd_level());
+}
 
 TEST(ClipModelTest, TextWidthWithoutWholeHeadsIsRejected) {
   // The tiny text width 32 gives 32 / 64 = 0 heads by build_model's rule.

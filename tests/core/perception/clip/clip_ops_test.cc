@@ -7,20 +7,46 @@
 namespace vlpg {
 namespace {
 
-// apply(Linear) takes a register-blocked path for up to 16 rows and Eigen's GEMM above; both
-// must equal the plain product for any shape, odd column counts and widths included.
+// apply(Linear) must equal the plain product for any shape (odd column counts and widths, more
+// rows than a tile, more channels than a depth block) on every kernel this CPU can run.
 TEST(ClipOpsTest, LinearMatchesThePlainProductForAnyShape) {
-  for (const int rows : {1, 2, 3, 4, 5, 7, 9, 16, 17, 50}) {
-    for (const auto& [in, out] : {std::pair{37, 11}, std::pair{64, 96}, std::pair{5, 1}}) {
-      for (const int threads : {1, 2}) {
-        const Linear linear{RowMatrix::Random(out, in), Eigen::RowVectorXf::Random(out)};
-        const RowMatrix x = RowMatrix::Random(rows, in);
-        const RowMatrix expected = (x * linear.weight.transpose()).rowwise() + linear.bias;
-        const RowMatrix actual = apply(linear, x, threads);
-        EXPECT_LE((actual - expected).cwiseAbs().maxCoeff(), 1e-5f)
-            << rows << " rows, " << in << " in, " << out << " out, " << threads << " threads";
+  for (const SimdLevel level : {SimdLevel::kScalar, SimdLevel::kAvx2, SimdLevel::kAvx512}) {
+    if (!simd_level_supported(level)) continue;
+    for (const int rows : {1, 2, 3, 4, 5, 7, 9, 13, 16, 17, 50, 100}) {
+      for (const auto& [in, out] :
+           {std::pair{37, 11}, std::pair{64, 96}, std::pair{5, 1}, std::pair{300, 70}}) {
+        for (const int threads : {1, 2}) {
+          const RowMatrix weight = RowMatrix::Random(out, in);
+          const Linear linear{PackedMatrix(weight, level), Eigen::RowVectorXf::Random(out)};
+          const RowMatrix x = RowMatrix::Random(rows, in);
+          const RowMatrix expected = (x * weight.transpose()).rowwise() + linear.bias;
+          const RowMatrix actual = apply(linear, x, threads);
+          // float32 rounding of 'in' products of values in [-1, 1], in another order.
+          const float tolerance = 1e-5f + 1e-7f * static_cast<float>(in);
+          EXPECT_LE((actual - expected).cwiseAbs().maxCoeff(), tolerance)
+              << simd_level_name(level) << ": " << rows << " rows, " << in << " in, " << out
+              << " out, " << threads << " threads";
+        }
       }
     }
+  }
+}
+
+// A column range that starts and ends inside panels writes those columns and no others.
+TEST(ClipOpsTest, PackedMultiplyWritesOnlyTheColumnsAsked) {
+  for (const SimdLevel level : {SimdLevel::kScalar, SimdLevel::kAvx2, SimdLevel::kAvx512}) {
+    if (!simd_level_supported(level)) continue;
+    const RowMatrix weight = RowMatrix::Random(80, 19);
+    const PackedMatrix packed(weight, level);
+    EXPECT_EQ(packed.unpacked(), weight);
+    const RowMatrix x = RowMatrix::Random(7, 19);
+    RowMatrix y = RowMatrix::Constant(7, 80, 42.0f);
+    packed.multiply(x, 5, 70, y);
+    const RowMatrix expected = x * weight.middleRows(5, 65).transpose();
+    EXPECT_LE((y.middleCols(5, 65) - expected).cwiseAbs().maxCoeff(), 1e-5f)
+        << simd_level_name(level);
+    EXPECT_TRUE((y.leftCols(5).array() == 42.0f).all()) << simd_level_name(level);
+    EXPECT_TRUE((y.rightCols(10).array() == 42.0f).all()) << simd_level_name(level);
   }
 }
 

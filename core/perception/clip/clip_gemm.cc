@@ -1,0 +1,112 @@
+#include "core/perception/clip/clip_gemm.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cstdlib>
+#include <stdexcept>
+#include <string>
+
+namespace vlpg {
+namespace {
+
+// Input channels per pass over a panel: 256 x 32 floats = 32 KB, which stays in L1 while every
+// row block of the activations runs over it.
+constexpr int kDepthBlock = 256;
+// Activation rows per outer block: their kDepthBlock slice (96 KB at 96 rows) stays in L2 while
+// all panels pass; ViT's 50 tokens and the text's 7 are one block, so each weight is read once.
+constexpr int kRowBlockTiles = 8;
+
+}  // namespace
+
+GemmKernel gemm_kernel(SimdLevel level) {
+  switch (level) {
+    case SimdLevel::kAvx512:
+      return simd_internal::avx512_gemm_kernel();
+    case SimdLevel::kAvx2:
+      return simd_internal::avx2_gemm_kernel();
+    case SimdLevel::kScalar:
+    case SimdLevel::kAuto:
+      break;
+  }
+  return simd_internal::scalar_gemm_kernel();
+}
+
+SimdLevel resolve_clip_simd_level(SimdLevel requested) {
+  if (requested == SimdLevel::kAuto) {
+    const char* forced = std::getenv("VLPG_SIMD");
+    if (forced != nullptr && *forced != '\0') {
+      const std::string name(forced);
+      if (name == "scalar") {
+        requested = SimdLevel::kScalar;
+      } else if (name == "avx2") {
+        requested = SimdLevel::kAvx2;
+      } else if (name == "avx512") {
+        requested = SimdLevel::kAvx512;
+      } else {
+        throw std::invalid_argument("VLPG_SIMD=" + name + ": expected scalar, avx2 or avx512");
+      }
+      if (!simd_level_supported(requested)) {
+        throw std::invalid_argument("VLPG_SIMD=" + name + ": this CPU cannot execute " + name);
+      }
+    }
+  }
+  return resolve_simd_level(requested);
+}
+
+PackedMatrix::PackedMatrix(const Eigen::Ref<const RowMatrix>& weight, SimdLevel level)
+    : out_(static_cast<int>(weight.rows())),
+      in_(static_cast<int>(weight.cols())),
+      level_(level),
+      kernel_(gemm_kernel(level)) {
+  assert(level != SimdLevel::kAuto);
+  const int panels = (out_ + kGemmPanelColumns - 1) / kGemmPanelColumns;
+  data_.assign(static_cast<size_t>(panels) * in_ * kGemmPanelColumns, 0.0f);
+  for (int o = 0; o < out_; ++o) {
+    float* dst = data_.data() +
+                 static_cast<size_t>(o / kGemmPanelColumns) * in_ * kGemmPanelColumns +
+                 o % kGemmPanelColumns;
+    for (int k = 0; k < in_; ++k) dst[static_cast<size_t>(k) * kGemmPanelColumns] = weight(o, k);
+  }
+}
+
+RowMatrix PackedMatrix::unpacked() const {
+  RowMatrix weight(out_, in_);
+  for (int o = 0; o < out_; ++o) {
+    const float* src = panel(o / kGemmPanelColumns) + o % kGemmPanelColumns;
+    for (int k = 0; k < in_; ++k) weight(o, k) = src[static_cast<size_t>(k) * kGemmPanelColumns];
+  }
+  return weight;
+}
+
+void PackedMatrix::multiply(const RowMatrix& x, int begin, int end, RowMatrix& y) const {
+  assert(x.cols() == in_ && y.cols() == out_ && y.rows() == x.rows());
+  assert(0 <= begin && begin <= end && end <= out_);
+  const auto rows = static_cast<int>(x.rows());
+  const int tile_rows = kernel_.max_rows;
+  const int row_block = tile_rows * kRowBlockTiles;
+  const int first_panel = begin / kGemmPanelColumns;
+  const int last_panel = (end + kGemmPanelColumns - 1) / kGemmPanelColumns;
+  if (in_ == 0) {
+    y.middleCols(begin, end - begin).setZero();
+    return;
+  }
+  for (int r0 = 0; r0 < rows; r0 += row_block) {
+    const int r1 = std::min(rows, r0 + row_block);
+    for (int k0 = 0; k0 < in_; k0 += kDepthBlock) {
+      const int depth = std::min(kDepthBlock, in_ - k0);
+      for (int p = first_panel; p < last_panel; ++p) {
+        const int column = p * kGemmPanelColumns;
+        const int first = std::max(begin, column) - column;
+        const int count = std::min(end, column + kGemmPanelColumns) - column - first;
+        for (int r = r0; r < r1; r += tile_rows) {
+          kernel_.tile(GemmTile{&x(r, k0), static_cast<size_t>(x.cols()),
+                                panel(p) + static_cast<size_t>(k0) * kGemmPanelColumns, depth,
+                                std::min(tile_rows, r1 - r), &y(r, 0) + column,
+                                static_cast<size_t>(y.cols()), first, count, k0 > 0});
+        }
+      }
+    }
+  }
+}
+
+}  // namespace vlpg

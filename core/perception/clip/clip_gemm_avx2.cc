@@ -1,0 +1,91 @@
+// The AVX2 + FMA GEMM tile. Compiled for generic x86-64 with per-function target attributes and
+// only called after a run-time CPU check, so the binary still runs on older CPUs.
+#include <immintrin.h>
+
+#include "core/perception/clip/clip_gemm_kernels.h"
+
+#define VLPG_TARGET_AVX2 __attribute__((target("avx2,fma")))
+
+namespace vlpg {
+namespace {
+
+// A panel is four registers wide; it is run as two halves of 16 columns, each 6 rows x 2
+// registers of accumulators (12) + 2 panel loads + 1 broadcast = 15 of the 16 ymm registers:
+// the 6 x 16 tile of BLIS's Haswell kernel, 12 independent FMA chains.
+constexpr int kMaxRows = 6;
+constexpr int kHalf = 16;
+
+// The lane mask of columns [first, first + count) of the 8 columns starting at 'base'.
+VLPG_TARGET_AVX2 inline __m256i column_mask(int base, int first, int count) {
+  const __m256i lanes =
+      _mm256_add_epi32(_mm256_set1_epi32(base), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));
+  const __m256i lo = _mm256_cmpgt_epi32(lanes, _mm256_set1_epi32(first - 1));
+  const __m256i hi = _mm256_cmpgt_epi32(_mm256_set1_epi32(first + count), lanes);
+  return _mm256_and_si256(lo, hi);
+}
+
+template <int kRows>
+VLPG_TARGET_AVX2 void half_tile(const GemmTile& t, int half) {
+  __m256 acc[kRows][2];
+  for (int r = 0; r < kRows; ++r) acc[r][0] = acc[r][1] = _mm256_setzero_ps();
+  const float* b = t.panel + half * kHalf;
+  const float* a = t.a;
+  for (int k = 0; k < t.depth; ++k, b += kGemmPanelColumns, ++a) {
+    const __m256 b0 = _mm256_load_ps(b);
+    const __m256 b1 = _mm256_load_ps(b + 8);
+    for (int r = 0; r < kRows; ++r) {
+      const __m256 av = _mm256_broadcast_ss(a + r * t.a_stride);
+      acc[r][0] = _mm256_fmadd_ps(av, b0, acc[r][0]);
+      acc[r][1] = _mm256_fmadd_ps(av, b1, acc[r][1]);
+    }
+  }
+  for (int v = 0; v < 2; ++v) {
+    const int base = half * kHalf + v * 8;
+    if (t.first >= base + 8 || t.first + t.count <= base) continue;
+    const bool whole = t.first <= base && t.first + t.count >= base + 8;
+    const __m256i mask = column_mask(base, t.first, t.count);
+    for (int r = 0; r < kRows; ++r) {
+      float* c = t.c + r * t.c_stride + base;
+      __m256 value = acc[r][v];
+      if (whole) {
+        if (t.accumulate) value = _mm256_add_ps(value, _mm256_loadu_ps(c));
+        _mm256_storeu_ps(c, value);
+      } else {
+        if (t.accumulate) value = _mm256_add_ps(value, _mm256_maskload_ps(c, mask));
+        _mm256_maskstore_ps(c, mask, value);
+      }
+    }
+  }
+}
+
+template <int kRows>
+VLPG_TARGET_AVX2 void tile_rows(const GemmTile& t) {
+  for (int half = 0; half < 2; ++half) {
+    if (t.first < (half + 1) * kHalf && t.first + t.count > half * kHalf) half_tile<kRows>(t, half);
+  }
+}
+
+VLPG_TARGET_AVX2 void avx2_tile(const GemmTile& t) {
+  switch (t.rows) {
+    case 1:
+      return tile_rows<1>(t);
+    case 2:
+      return tile_rows<2>(t);
+    case 3:
+      return tile_rows<3>(t);
+    case 4:
+      return tile_rows<4>(t);
+    case 5:
+      return tile_rows<5>(t);
+    default:
+      return tile_rows<6>(t);
+  }
+}
+
+}  // namespace
+
+namespace simd_internal {
+GemmKernel avx2_gemm_kernel() { return {&avx2_tile, kMaxRows}; }
+}  // namespace simd_internal
+
+}  // namespace vlpg

@@ -1,0 +1,50 @@
+#ifndef VLPG_CORE_PERCEPTION_CLIP_CLIP_GEMM_KERNELS_H_
+#define VLPG_CORE_PERCEPTION_CLIP_CLIP_GEMM_KERNELS_H_
+
+#include <cstddef>
+
+#include "core/graph/simd_level.h"
+
+namespace vlpg {
+
+// Output columns per packed weight panel: two AVX-512 registers, four AVX2 ones.
+inline constexpr int kGemmPanelColumns = 32;
+
+// One micro-tile of C = A * B with B packed: for r < rows and j in [first, first + count),
+//   c[r * c_stride + j] (+)= sum_{k < depth} a[r * a_stride + k] * panel[k * kGemmPanelColumns + j]
+// adding to c when 'accumulate', overwriting it otherwise. 'c' points at the panel's column 0;
+// only columns [first, first + count) are read or written. rows <= GemmKernel::max_rows.
+struct GemmTile {
+  const float* a;
+  std::size_t a_stride;
+  const float* panel;
+  int depth;
+  int rows;
+  float* c;
+  std::size_t c_stride;
+  int first;
+  int count;
+  bool accumulate;
+};
+
+using GemmTileKernel = void (*)(const GemmTile& tile);
+
+// The tile kernel of one instruction set and the most rows it handles at once (its register
+// budget: rows x 32 accumulators).
+struct GemmKernel {
+  GemmTileKernel tile = nullptr;
+  int max_rows = 0;
+};
+
+// The kernel of 'level' (not kAuto); the caller checked simd_level_supported(level).
+GemmKernel gemm_kernel(SimdLevel level);
+
+namespace simd_internal {
+GemmKernel scalar_gemm_kernel();
+GemmKernel avx2_gemm_kernel();
+GemmKernel avx512_gemm_kernel();
+}  // namespace simd_internal
+
+}  // namespace vlpg
+
+#endif  // VLPG_CORE_PERCEPTION_CLIP_CLIP_GEMM_KERNELS_H_

@@ -1,0 +1,32 @@
+// The portable GEMM tile: plain C++ that the compiler vectorises for the baseline ISA (SSE2).
+#include "core/perception/clip/clip_gemm_kernels.h"
+
+namespace vlpg {
+namespace {
+
+// Rows per tile: 4 x 32 accumulators stay in L1 and give the compiler independent chains.
+constexpr int kMaxRows = 4;
+
+void scalar_tile(const GemmTile& t) {
+  float acc[kMaxRows][kGemmPanelColumns] = {};
+  for (int k = 0; k < t.depth; ++k) {
+    const float* b = t.panel + static_cast<std::size_t>(k) * kGemmPanelColumns;
+    for (int r = 0; r < t.rows; ++r) {
+      const float a = t.a[r * t.a_stride + k];
+      for (int j = 0; j < kGemmPanelColumns; ++j) acc[r][j] += a * b[j];
+    }
+  }
+  for (int r = 0; r < t.rows; ++r) {
+    float* c = t.c + r * t.c_stride;
+    for (int j = t.first; j < t.first + t.count; ++j)
+      c[j] = t.accumulate ? c[j] + acc[r][j] : acc[r][j];
+  }
+}
+
+}  // namespace
+
+namespace simd_internal {
+GemmKernel scalar_gemm_kernel() { return {&scalar_tile, kMaxRows}; }
+}  // namespace simd_internal
+
+}  // namespace vlpg
