@@ -1,8 +1,12 @@
 #include "core/perception/clip/clip_gemm.h"
 
+#include <sys/mman.h>
+
 #include <algorithm>
 #include <cassert>
 #include <cstdlib>
+#include <cstring>
+#include <new>
 #include <stdexcept>
 #include <string>
 
@@ -15,6 +19,22 @@ constexpr int kDepthBlock = 256;
 // Activation rows per outer block: their kDepthBlock slice (96 KB at 96 rows) stays in L2 while
 // all panels pass; ViT's 50 tokens and the text's 7 are one block, so each weight is read once.
 constexpr int kRowBlockTiles = 8;
+// Buffers from this size on start on a 2 MiB boundary and ask for transparent huge pages.
+constexpr std::size_t kHugePageBytes = std::size_t{2} << 20;
+constexpr std::size_t kCacheLineBytes = 64;
+
+// 'count' floats, zeroed, aligned for the kernels' loads (and to huge pages when large).
+std::shared_ptr<float[]> allocate_zeroed(std::size_t count) {
+  const std::size_t bytes = std::max<std::size_t>(count * sizeof(float), kCacheLineBytes);
+  const std::size_t alignment = bytes >= kHugePageBytes ? kHugePageBytes : kCacheLineBytes;
+  void* memory = std::aligned_alloc(alignment, (bytes + alignment - 1) / alignment * alignment);
+  if (memory == nullptr) throw std::bad_alloc();
+  // Only whole 2 MiB ranges become huge pages, so rounding the size up wastes nothing resident.
+  if (alignment == kHugePageBytes)
+    ::madvise(memory, bytes / kHugePageBytes * kHugePageBytes, MADV_HUGEPAGE);
+  std::memset(memory, 0, bytes);
+  return std::shared_ptr<float[]>(static_cast<float*>(memory), [](float* p) { std::free(p); });
+}
 
 }  // namespace
 
@@ -53,20 +73,21 @@ SimdLevel resolve_clip_simd_level(SimdLevel requested) {
   return resolve_simd_level(requested);
 }
 
-PackedMatrix::PackedMatrix(const Eigen::Ref<const RowMatrix>& weight, SimdLevel level)
+PackedMatrix::PackedMatrix(const StridedWeights& weight, SimdLevel level)
     : out_(static_cast<int>(weight.rows())),
       in_(static_cast<int>(weight.cols())),
       level_(level),
       kernel_(gemm_kernel(level)) {
   assert(level != SimdLevel::kAuto);
   const int panels = (out_ + kGemmPanelColumns - 1) / kGemmPanelColumns;
-  data_.assign(static_cast<size_t>(panels) * in_ * kGemmPanelColumns, 0.0f);
+  std::shared_ptr<float[]> data =
+      allocate_zeroed(static_cast<std::size_t>(panels) * in_ * kGemmPanelColumns);
   for (int o = 0; o < out_; ++o) {
-    float* dst = data_.data() +
-                 static_cast<size_t>(o / kGemmPanelColumns) * in_ * kGemmPanelColumns +
+    float* dst = data.get() + static_cast<size_t>(o / kGemmPanelColumns) * in_ * kGemmPanelColumns +
                  o % kGemmPanelColumns;
     for (int k = 0; k < in_; ++k) dst[static_cast<size_t>(k) * kGemmPanelColumns] = weight(o, k);
   }
+  data_ = std::move(data);
 }
 
 RowMatrix PackedMatrix::unpacked() const {

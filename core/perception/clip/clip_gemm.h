@@ -2,8 +2,9 @@
 #define VLPG_CORE_PERCEPTION_CLIP_CLIP_GEMM_H_
 
 #include <Eigen/Core>
+#include <cstddef>
+#include <memory>
 
-#include "core/graph/simd_aligned_allocator.h"
 #include "core/graph/simd_level.h"
 #include "core/perception/clip/clip_gemm_kernels.h"
 
@@ -15,12 +16,18 @@ using RowMatrix = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::Ro
 // A weight matrix (out x in, nn.Linear's layout) converted once into the layout the GEMM tiles
 // read: panels of kGemmPanelColumns output rows, each stored k-major (32 values per input
 // channel, zero-padded past 'out'), so a tile streams its weights contiguously. Holds the
-// kernel of the SIMD level it was built for. The weights live here only (no other copy).
+// kernel of the SIMD level it was built for. The weights live here only (no other copy), in
+// transparent huge pages where the kernel grants them (fewer page faults at load, fewer TLB
+// misses in the kernels). Copies share the immutable values.
 class PackedMatrix {
  public:
   PackedMatrix() = default;
+  // Any strided view of an out x in matrix (a transpose or a mapped tensor, without a copy).
+  using StridedWeights =
+      Eigen::Ref<const RowMatrix, 0, Eigen::Stride<Eigen::Dynamic, Eigen::Dynamic>>;
+
   // Packs 'weight' for 'level' (resolved: not kAuto).
-  PackedMatrix(const Eigen::Ref<const RowMatrix>& weight, SimdLevel level);
+  PackedMatrix(const StridedWeights& weight, SimdLevel level);
 
   int out() const { return out_; }
   int in() const { return in_; }
@@ -34,14 +41,14 @@ class PackedMatrix {
 
  private:
   const float* panel(int p) const {
-    return data_.data() + static_cast<size_t>(p) * in_ * kGemmPanelColumns;
+    return data_.get() + static_cast<std::size_t>(p) * in_ * kGemmPanelColumns;
   }
 
   int out_ = 0;
   int in_ = 0;
   SimdLevel level_ = SimdLevel::kScalar;
   GemmKernel kernel_;
-  SimdVector<float> data_;
+  std::shared_ptr<const float[]> data_;
 };
 
 // The SIMD level CLIP's kernels run at for 'requested': kAuto reads the environment variable

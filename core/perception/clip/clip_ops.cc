@@ -109,13 +109,32 @@ RowMatrix multi_head_attention(const Eigen::Ref<const RowMatrix>& q,
 
 RowMatrix load_matrix(const TensorMap& weights, const std::string& name, int rows, int cols) {
   check_size(weights, name, int64_t{rows} * cols);
+  weights.populate(name);
   RowMatrix matrix = Eigen::Map<const RowMatrix>(weights.at(name).values.data(), rows, cols);
   weights.release(name);
   return matrix;
 }
 
+PackedMatrix load_packed(const TensorMap& weights, const std::string& name, int rows, int cols,
+                         SimdLevel simd, bool transpose) {
+  check_size(weights, name, int64_t{rows} * cols);
+  weights.populate(name);
+  const Eigen::Map<const RowMatrix> matrix(weights.at(name).values.data(), rows, cols);
+  PackedMatrix packed =
+      transpose ? PackedMatrix(matrix.transpose(), simd) : PackedMatrix(matrix, simd);
+  weights.release(name);
+  return packed;
+}
+
+std::shared_ptr<const float> share_matrix(const TensorMap& weights, const std::string& name,
+                                          int rows, int cols) {
+  check_size(weights, name, int64_t{rows} * cols);
+  return weights.share(name);
+}
+
 Eigen::RowVectorXf load_vector(const TensorMap& weights, const std::string& name, int size) {
   check_size(weights, name, size);
+  weights.populate(name);
   Eigen::RowVectorXf vector =
       Eigen::Map<const Eigen::RowVectorXf>(weights.at(name).values.data(), size);
   weights.release(name);
@@ -125,7 +144,7 @@ Eigen::RowVectorXf load_vector(const TensorMap& weights, const std::string& name
 Linear load_linear(const TensorMap& weights, const std::string& prefix, int in, int out,
                    SimdLevel simd, bool with_bias) {
   Linear linear;
-  linear.weight = PackedMatrix(load_matrix(weights, prefix + ".weight", out, in), simd);
+  linear.weight = load_packed(weights, prefix + ".weight", out, in, simd);
   if (with_bias) linear.bias = load_vector(weights, prefix + ".bias", out);
   return linear;
 }

@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 #include <functional>
+#include <memory>
 #include <string>
 
 #include "core/perception/clip/clip_gemm.h"
@@ -43,6 +44,13 @@ RowMatrix multi_head_attention(const Eigen::Ref<const RowMatrix>& q,
 
 // The tensor 'name' of 'weights' as a rows x cols matrix (rows * cols values of any shape).
 RowMatrix load_matrix(const TensorMap& weights, const std::string& name, int rows, int cols);
+// The tensor 'name' of 'weights' as a rows x cols matrix (or its transpose), packed for 'simd'
+// straight from where the map holds it.
+PackedMatrix load_packed(const TensorMap& weights, const std::string& name, int rows, int cols,
+                         SimdLevel simd, bool transpose = false);
+// The rows x cols values of tensor 'name' where 'weights' holds them (TensorMap::share).
+std::shared_ptr<const float> share_matrix(const TensorMap& weights, const std::string& name,
+                                          int rows, int cols);
 // The tensor 'name' of 'weights', checked to have 'size' values, as a row vector.
 Eigen::RowVectorXf load_vector(const TensorMap& weights, const std::string& name, int size);
 // "<prefix>.weight" (out x in) packed for 'simd' and, if 'with_bias', "<prefix>.bias".

@@ -9,17 +9,17 @@ namespace vlpg {
 ClipTextTransformer::ClipTextTransformer(const TensorMap& weights, const ClipConfig& config,
                                          SimdLevel simd)
     : context_length_(config.context_length),
-      token_embedding_(load_matrix(weights, "token_embedding.weight", config.vocab_size,
-                                   config.transformer_width)),
+      token_embedding_(share_matrix(weights, "token_embedding.weight", config.vocab_size,
+                                    config.transformer_width)),
+      vocab_size_(config.vocab_size),
+      width_(config.transformer_width),
       positional_embedding_(load_matrix(weights, "positional_embedding", config.context_length,
                                         config.transformer_width)),
       transformer_(weights, "transformer.", config.transformer_width, config.transformer_layers,
                    config.transformer_heads, simd),
       ln_final_(load_layer_norm(weights, "ln_final", config.transformer_width)),
-      text_projection_{PackedMatrix(load_matrix(weights, "text_projection",
-                                                config.transformer_width, config.embed_dim)
-                                        .transpose(),
-                                    simd),
+      text_projection_{load_packed(weights, "text_projection", config.transformer_width,
+                                   config.embed_dim, simd, true),
                        {}} {}
 
 Eigen::VectorXf ClipTextTransformer::encode(const std::vector<int>& tokens, int num_threads) const {
@@ -29,16 +29,16 @@ Eigen::VectorXf ClipTextTransformer::encode(const std::vector<int>& tokens, int 
                                 std::to_string(context_length_));
   }
   for (const int id : tokens) {
-    if (id < 0 || id >= token_embedding_.rows()) {
+    if (id < 0 || id >= vocab_size_) {
       throw std::invalid_argument("CLIP token id " + std::to_string(id) +
-                                  " outside the vocabulary of " +
-                                  std::to_string(token_embedding_.rows()));
+                                  " outside the vocabulary of " + std::to_string(vocab_size_));
     }
   }
   const auto end = static_cast<int>(std::max_element(tokens.begin(), tokens.end()) -
                                     tokens.begin());  // First maximum, as torch.argmax.
-  RowMatrix x(end + 1, token_embedding_.cols());
-  for (int i = 0; i <= end; ++i) x.row(i) = token_embedding_.row(tokens[i]);
+  const Eigen::Map<const RowMatrix> token_embedding(token_embedding_.get(), vocab_size_, width_);
+  RowMatrix x(end + 1, width_);
+  for (int i = 0; i <= end; ++i) x.row(i) = token_embedding.row(tokens[i]);
   x += positional_embedding_.topRows(end + 1);
   x = transformer_.forward(std::move(x), true, num_threads);
   return apply(text_projection_, apply(ln_final_, x.bottomRows(1)), num_threads).transpose();

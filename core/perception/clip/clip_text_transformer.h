@@ -2,6 +2,7 @@
 #define VLPG_CORE_PERCEPTION_CLIP_CLIP_TEXT_TRANSFORMER_H_
 
 #include <Eigen/Core>
+#include <memory>
 #include <vector>
 
 #include "core/perception/clip/clip_config.h"
@@ -23,7 +24,11 @@ class ClipTextTransformer {
 
  private:
   int context_length_;
-  RowMatrix token_embedding_;       // vocab x width.
+  // vocab x width, where the weights were loaded (a mapped file keeps only the rows read
+  // resident: of 49408 rows, the few of the prompts).
+  std::shared_ptr<const float> token_embedding_;
+  int vocab_size_;
+  int width_;
   RowMatrix positional_embedding_;  // context x width.
   ClipTransformer transformer_;
   LayerNorm ln_final_;

@@ -11,9 +11,8 @@ ClipTransformer::ClipTransformer(const TensorMap& weights, const std::string& pr
     const std::string p = prefix + "resblocks." + std::to_string(i) + ".";
     blocks_.push_back(ResidualAttentionBlock{
         load_layer_norm(weights, p + "ln_1", width),
-        Linear{
-            PackedMatrix(load_matrix(weights, p + "attn.in_proj_weight", 3 * width, width), simd),
-            load_vector(weights, p + "attn.in_proj_bias", 3 * width)},
+        Linear{load_packed(weights, p + "attn.in_proj_weight", 3 * width, width, simd),
+               load_vector(weights, p + "attn.in_proj_bias", 3 * width)},
         load_linear(weights, p + "attn.out_proj", width, width, simd),
         load_layer_norm(weights, p + "ln_2", width),
         load_linear(weights, p + "mlp.c_fc", width, 4 * width, simd),

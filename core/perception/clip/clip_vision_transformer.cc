@@ -10,9 +10,8 @@ ClipVisionTransformer::ClipVisionTransformer(const TensorMap& weights, const Cli
     : resolution_(config.image_resolution),
       patch_(config.vision_patch_size),
       grid_(config.image_resolution / config.vision_patch_size),
-      conv1_{PackedMatrix(load_matrix(weights, "visual.conv1.weight", config.vision_width,
-                                      3 * patch_ * patch_),
-                          simd),
+      conv1_{load_packed(weights, "visual.conv1.weight", config.vision_width, 3 * patch_ * patch_,
+                         simd),
              {}},
       class_embedding_(load_vector(weights, "visual.class_embedding", config.vision_width)),
       positional_embedding_(load_matrix(weights, "visual.positional_embedding", 1 + grid_ * grid_,
@@ -21,9 +20,7 @@ ClipVisionTransformer::ClipVisionTransformer(const TensorMap& weights, const Cli
       transformer_(weights, "visual.transformer.", config.vision_width, config.vision_layers,
                    config.vision_heads, simd),
       ln_post_(load_layer_norm(weights, "visual.ln_post", config.vision_width)),
-      proj_{PackedMatrix(load_matrix(weights, "visual.proj", config.vision_width, config.embed_dim)
-                             .transpose(),
-                         simd),
+      proj_{load_packed(weights, "visual.proj", config.vision_width, config.embed_dim, simd, true),
             {}} {}
 
 RowMatrix ClipVisionTransformer::embed(const ClipImage& image, int num_threads) const {

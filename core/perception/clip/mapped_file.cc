@@ -22,6 +22,13 @@ namespace {
                          path.string() + ": " + what + ": " + std::strerror(errno));
 }
 
+// MADV_POPULATE_READ (Linux 5.14); older kernels answer EINVAL and the pages fault in as read.
+#ifdef MADV_POPULATE_READ
+constexpr int kMadvisePopulateRead = MADV_POPULATE_READ;
+#else
+constexpr int kMadvisePopulateRead = 22;
+#endif
+
 // Closes the descriptor when the constructor leaves (the mapping outlives it).
 struct FileDescriptor {
   int fd;
@@ -59,17 +66,38 @@ MappedFile& MappedFile::operator=(MappedFile&& other) noexcept {
   return *this;
 }
 
-void MappedFile::release(const void* data, std::size_t size) const {
+bool MappedFile::clip(const void* data, std::size_t size, bool outward, std::uintptr_t& begin,
+                      std::uintptr_t& end) const {
   const auto page = static_cast<std::uintptr_t>(::sysconf(_SC_PAGESIZE));
   const auto base = reinterpret_cast<std::uintptr_t>(data_);
-  auto begin = reinterpret_cast<std::uintptr_t>(data);
-  auto end = begin + size;
-  if (data_ == nullptr || end <= base || begin >= base + size_) return;
+  begin = reinterpret_cast<std::uintptr_t>(data);
+  end = begin + size;
+  if (data_ == nullptr || end <= base || begin >= base + size_) return false;
   begin = std::max(begin, base);
   end = std::min(end, base + size_);
-  begin = (begin + page - 1) / page * page;  // Whole pages inside the range only: a neighbour's
-  end = end / page * page;                   // bytes on a shared page stay resident.
-  if (begin < end) ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_DONTNEED);
+  if (outward) {
+    begin = begin / page * page;
+    end = std::min((end + page - 1) / page * page, (base + size_ + page - 1) / page * page);
+  } else {
+    begin = (begin + page - 1) / page * page;
+    end = end / page * page;
+  }
+  return begin < end;
+}
+
+void MappedFile::populate(const void* data, std::size_t size) const {
+  std::uintptr_t begin = 0, end = 0;
+  if (clip(data, size, true, begin, end)) {
+    ::madvise(reinterpret_cast<void*>(begin), end - begin, kMadvisePopulateRead);
+  }
+}
+
+void MappedFile::release(const void* data, std::size_t size) const {
+  std::uintptr_t begin = 0, end = 0;
+  // Whole pages inside the range only: a neighbour's bytes on a shared page stay resident.
+  if (clip(data, size, false, begin, end)) {
+    ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_DONTNEED);
+  }
 }
 
 }  // namespace vlpg

@@ -348,12 +348,20 @@ void TensorMap::insert(const std::string& name, Tensor tensor) {
   assert(element_count(tensor.shape) == static_cast<int64_t>(tensor.values.size()));
   auto values = std::make_shared<const std::vector<float>>(std::move(tensor.values));
   tensors_[name] = TensorView{std::move(tensor.shape), std::span<const float>(*values)};
-  owned_.push_back(std::move(values));
+  owned_[name] = std::move(values);
 }
 
 void TensorMap::insert_view(const std::string& name, std::vector<int64_t> shape,
                             std::span<const float> values) {
   tensors_[name] = TensorView{std::move(shape), values};
+  owned_.erase(name);
+}
+
+std::shared_ptr<const float> TensorMap::share(const std::string& name) const {
+  const float* values = at(name).values.data();
+  const auto owned = owned_.find(name);
+  if (owned != owned_.end()) return std::shared_ptr<const float>(owned->second, values);
+  return std::shared_ptr<const float>(file_, values);
 }
 
 const TensorView& TensorMap::at(const std::string& name) const {
@@ -378,6 +386,12 @@ void TensorMap::release(const std::string& name) const {
   if (!file_) return;
   const std::span<const float> values = at(name).values;
   file_->release(values.data(), values.size_bytes());
+}
+
+void TensorMap::populate(const std::string& name) const {
+  if (!file_) return;
+  const std::span<const float> values = at(name).values;
+  file_->populate(values.data(), values.size_bytes());
 }
 
 TensorMap parse_safetensors(std::string_view bytes, const std::string& source) {

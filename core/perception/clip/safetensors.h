@@ -67,6 +67,11 @@ class TensorMap {
   // hold it leave this process's memory (they are read back from the file if it is used again),
   // so a model built tensor by tensor never holds two copies of its weights. Owned values stay.
   void release(const std::string& name) const;
+  // Reads the mapped pages of tensor 'name' in at once, before a loader copies it.
+  void populate(const std::string& name) const;
+  // The values of tensor 'name', kept alive (mapping or owned storage) as long as the pointer
+  // is: a model can keep a tensor that it reads sparsely where the map holds it.
+  std::shared_ptr<const float> share(const std::string& name) const;
 
  private:
   friend TensorMap read_safetensors(const std::filesystem::path& path);
@@ -75,7 +80,7 @@ class TensorMap {
 
   std::string source_;
   std::map<std::string, TensorView> tensors_;
-  std::vector<std::shared_ptr<const std::vector<float>>> owned_;  // Values of insert().
+  std::map<std::string, std::shared_ptr<const std::vector<float>>> owned_;  // Of insert().
   std::shared_ptr<const MappedFile> file_;  // The mapping views point into, if any.
 };
 
