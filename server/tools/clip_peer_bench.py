@@ -88,7 +88,9 @@ def export_models(name, work):
     for kind, example in wrappers.items():
         onnx[kind] = work / f"{name}_{kind}.onnx"
         if not onnx[kind].exists():
-            torch.onnx.export(Entry(model, kind), (example,), str(onnx[kind]), opset_version=14,
+            # eval(): export restores the wrapper's mode, and a training-mode wrapper would put
+            # the model's BatchNorm into training mode for the timings after it.
+            torch.onnx.export(Entry(model, kind).eval(), (example,), str(onnx[kind]), opset_version=14,
                               input_names=["input"], output_names=["output"])
     return model, weights, onnx
 

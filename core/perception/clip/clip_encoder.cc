@@ -4,6 +4,7 @@
 #include <fstream>
 #include <memory>
 #include <new>
+#include <optional>
 #include <stdexcept>
 #include <utility>
 
@@ -11,6 +12,7 @@
 #define XXH_INLINE_ALL
 #include <xxhash.h>
 
+#include "core/options/option_checks.h"
 #include "core/perception/clip/clip_preprocess.h"
 
 namespace vlpg {
@@ -36,6 +38,12 @@ void read_chunks(const std::filesystem::path& path, Consume consume) {
     consume(buffer.data(), static_cast<size_t>(file.gcount()));
   }
   if (file.bad()) throw std::runtime_error(path.string() + ": read failed while hashing");
+}
+
+size_t validated_entries(int text_cache_entries) {
+  const OptionChecks checks("ClipEncoderOptions");
+  checks.require(text_cache_entries >= 0, "text_cache_entries", text_cache_entries, ">= 0");
+  return static_cast<size_t>(text_cache_entries);
 }
 
 }  // namespace
@@ -67,19 +75,39 @@ uint64_t fnv1a_file_hash(const std::filesystem::path& path) {
 ClipEncoder::ClipEncoder(const ClipEncoderOptions& options)
     : model_(ClipModel::load(options.weights, options.model)),
       tokenizer_(ClipTokenizer::load(options.vocab)),
-      id_(clip_encoder_id(model_.config().arch(), xxh3_file_hash(options.weights))) {}
+      id_(clip_encoder_id(model_.config().arch(), xxh3_file_hash(options.weights))),
+      text_cache_(
+          std::make_unique<TextEmbeddingCache>(validated_entries(options.text_cache_entries))) {}
 
-ClipEncoder::ClipEncoder(ClipModel model, ClipTokenizer tokenizer, uint64_t weights_hash)
+ClipEncoder::ClipEncoder(ClipModel model, ClipTokenizer tokenizer, uint64_t weights_hash,
+                         int text_cache_entries)
     : model_(std::move(model)),
       tokenizer_(std::move(tokenizer)),
-      id_(clip_encoder_id(model_.config().arch(), weights_hash)) {}
+      id_(clip_encoder_id(model_.config().arch(), weights_hash)),
+      text_cache_(std::make_unique<TextEmbeddingCache>(validated_entries(text_cache_entries))) {}
 
 std::vector<float> ClipEncoder::encode_text(std::string_view text) const {
-  return unit(model_.encode_text(tokenizer_.tokenize(text, model_.config().context_length)));
+  if (std::optional<std::vector<float>> cached = text_cache_->find(text)) return *std::move(cached);
+  std::vector<float> embedding =
+      unit(model_.encode_text(tokenizer_.tokenize(text, model_.config().context_length)));
+  text_cache_->insert(text, embedding);
+  return embedding;
 }
 
 std::vector<float> ClipEncoder::encode_image(const cv::Mat& image) const {
   return unit(model_.encode_image(clip_preprocess(image, model_.config().image_resolution)));
+}
+
+std::vector<std::vector<float>> ClipEncoder::encode_images(
+    const std::vector<cv::Mat>& images) const {
+  std::vector<ClipImage> inputs;
+  inputs.reserve(images.size());
+  for (const cv::Mat& image : images) {
+    inputs.push_back(clip_preprocess(image, model_.config().image_resolution));
+  }
+  std::vector<std::vector<float>> embeddings;
+  for (const Eigen::VectorXf& e : model_.encode_images(inputs)) embeddings.push_back(unit(e));
+  return embeddings;
 }
 
 }  // namespace vlpg

@@ -16,9 +16,9 @@ namespace {
 // Input channels per pass over a panel: 256 x 32 floats = 32 KB, which stays in L1 while every
 // row block of the activations runs over it.
 constexpr int kDepthBlock = 256;
-// Activation rows per outer block: their kDepthBlock slice (96 KB at 96 rows) stays in L2 while
-// all panels pass; ViT's 50 tokens and the text's 7 are one block, so each weight is read once.
-constexpr int kRowBlockTiles = 8;
+// Activation rows per outer block: their kDepthBlock slice (384 KB) stays in L2 while all panels
+// pass; a ViT frame (50 tokens), 7 frames at once or a prompt are one block: one weight read.
+constexpr int kRowBlockRows = 384;
 // Buffers from this size on start on a 2 MiB boundary and ask for transparent huge pages.
 constexpr std::size_t kHugePageBytes = std::size_t{2} << 20;
 constexpr std::size_t kCacheLineBytes = 64;
@@ -104,7 +104,7 @@ void PackedMatrix::multiply(const RowMatrix& x, int begin, int end, RowMatrix& y
   assert(0 <= begin && begin <= end && end <= out_);
   const auto rows = static_cast<int>(x.rows());
   const int tile_rows = kernel_.max_rows;
-  const int row_block = tile_rows * kRowBlockTiles;
+  const int row_block = std::max(1, kRowBlockRows / tile_rows) * tile_rows;
   const int first_panel = begin / kGemmPanelColumns;
   const int last_panel = (end + kGemmPanelColumns - 1) / kGemmPanelColumns;
   if (in_ == 0) {

@@ -47,6 +47,15 @@ Eigen::VectorXf ClipModel::encode_image(const ClipImage& image) const {
               : resnet_->encode(image, options_.num_threads);
 }
 
+std::vector<Eigen::VectorXf> ClipModel::encode_images(const std::vector<ClipImage>& images) const {
+  for (const ClipImage& image : images) check_image(image);
+  if (vit_) return vit_->encode(images, options_.num_threads);
+  std::vector<Eigen::VectorXf> embeddings;
+  for (const ClipImage& image : images)
+    embeddings.push_back(resnet_->encode(image, options_.num_threads));
+  return embeddings;
+}
+
 Eigen::VectorXf ClipModel::encode_text(const std::vector<int>& tokens) const {
   return text_.encode(tokens, options_.num_threads);
 }

@@ -40,6 +40,9 @@ class ClipModel {
   // encode_image of the reference: unnormalised, length embed_dim. Throws std::invalid_argument
   // when 'image' is not of config().image_resolution.
   Eigen::VectorXf encode_image(const ClipImage& image) const;
+  // encode_image of each of 'images': a ViT runs all frames' tokens through each GEMM at once (one
+  // pass over the weights for N frames), a ResNet one frame after another. Throws as encode_image.
+  std::vector<Eigen::VectorXf> encode_images(const std::vector<ClipImage>& images) const;
   // encode_text of the reference for 'tokens' (context_length ids, start..end, zero-padded):
   // unnormalised, length embed_dim. Throws std::invalid_argument on bad tokens.
   Eigen::VectorXf encode_text(const std::vector<int>& tokens) const;

@@ -1,5 +1,6 @@
 #include "core/perception/clip/clip_transformer.h"
 
+#include <cassert>
 #include <utility>
 
 namespace vlpg {
@@ -21,17 +22,26 @@ ClipTransformer::ClipTransformer(const TensorMap& weights, const std::string& pr
 }
 
 RowMatrix ClipTransformer::attention(const ResidualAttentionBlock& block, const RowMatrix& x,
-                                     bool causal, int num_threads) const {
+                                     bool causal, int num_threads, int sequence_length) const {
   const RowMatrix qkv = apply(block.in_proj, apply(block.ln_1, x), num_threads);
-  const RowMatrix heads = multi_head_attention(qkv.leftCols(width_), qkv.middleCols(width_, width_),
-                                               qkv.rightCols(width_), heads_, causal, num_threads);
+  const auto rows = static_cast<int>(x.rows());
+  const int length = sequence_length > 0 ? sequence_length : rows;
+  RowMatrix heads(rows, width_);
+  for (int s = 0; s < rows; s += length) {
+    const auto sequence = qkv.middleRows(s, length);
+    heads.middleRows(s, length) =
+        multi_head_attention(sequence.leftCols(width_), sequence.middleCols(width_, width_),
+                             sequence.rightCols(width_), heads_, causal, num_threads);
+  }
   return apply(block.out_proj, heads, num_threads);
 }
 
-RowMatrix ClipTransformer::forward(RowMatrix x, bool causal, int num_threads, int end_layer) const {
+RowMatrix ClipTransformer::forward(RowMatrix x, bool causal, int num_threads, int end_layer,
+                                   int sequence_length) const {
+  assert(sequence_length == 0 || x.rows() % sequence_length == 0);
   for (int i = 0; i < end_layer; ++i) {
     const ResidualAttentionBlock& block = blocks_[i];
-    x += attention(block, x, causal, num_threads);
+    x += attention(block, x, causal, num_threads, sequence_length);
     RowMatrix hidden = apply(block.c_fc, apply(block.ln_2, x), num_threads);
     quick_gelu(hidden);
     x += apply(block.c_proj, hidden, num_threads);

@@ -29,7 +29,10 @@ class ClipTransformer {
                   int heads, SimdLevel simd);
 
   // Runs blocks [0, 'end_layer') over 'x' (tokens x width); 'causal' masks later tokens.
-  RowMatrix forward(RowMatrix x, bool causal, int num_threads, int end_layer) const;
+  // 'sequence_length' > 0 makes 'x' a stack of sequences of that many tokens that attend within
+  // their own sequence only (frames embedded in one pass); 0: one sequence.
+  RowMatrix forward(RowMatrix x, bool causal, int num_threads, int end_layer,
+                    int sequence_length = 0) const;
   RowMatrix forward(RowMatrix x, bool causal, int num_threads) const {
     return forward(std::move(x), causal, num_threads, layers());
   }
@@ -43,7 +46,7 @@ class ClipTransformer {
 
  private:
   RowMatrix attention(const ResidualAttentionBlock& block, const RowMatrix& x, bool causal,
-                      int num_threads) const;
+                      int num_threads, int sequence_length) const;
 
   int width_;
   int heads_;

@@ -53,6 +53,28 @@ Eigen::VectorXf ClipVisionTransformer::encode(const ClipImage& image, int num_th
   return apply(proj_, class_token, num_threads).transpose();
 }
 
+std::vector<Eigen::VectorXf> ClipVisionTransformer::encode(const std::vector<ClipImage>& images,
+                                                           int num_threads) const {
+  const int length = 1 + grid_ * grid_;
+  RowMatrix tokens(length * static_cast<int>(images.size()), class_embedding_.size());
+  for (size_t i = 0; i < images.size(); ++i) {
+    tokens.middleRows(static_cast<Eigen::Index>(i) * length, length) =
+        embed(images[i], num_threads);
+  }
+  tokens =
+      transformer_.forward(std::move(tokens), false, num_threads, transformer_.layers(), length);
+  RowMatrix class_tokens(images.size(), tokens.cols());
+  for (size_t i = 0; i < images.size(); ++i) {
+    class_tokens.row(static_cast<Eigen::Index>(i)) =
+        tokens.row(static_cast<Eigen::Index>(i) * length);
+  }
+  const RowMatrix embeddings = apply(proj_, apply(ln_post_, class_tokens), num_threads);
+  std::vector<Eigen::VectorXf> result;
+  for (Eigen::Index i = 0; i < embeddings.rows(); ++i)
+    result.push_back(embeddings.row(i).transpose());
+  return result;
+}
+
 RowMatrix ClipVisionTransformer::dense_features(const ClipImage& image, int num_threads) const {
   const int last = transformer_.layers() - 1;
   const RowMatrix tokens =

@@ -2,6 +2,7 @@
 #define VLPG_CORE_PERCEPTION_CLIP_CLIP_VISION_TRANSFORMER_H_
 
 #include <Eigen/Core>
+#include <vector>
 
 #include "core/perception/clip/clip_config.h"
 #include "core/perception/clip/clip_ops.h"
@@ -18,6 +19,8 @@ class ClipVisionTransformer {
 
   // The unnormalised embedding of 'image' (config resolution, CLIP-normalised CHW).
   Eigen::VectorXf encode(const ClipImage& image, int num_threads) const;
+  // encode() of each of 'images', their tokens stacked so that each GEMM runs all frames at once.
+  std::vector<Eigen::VectorXf> encode(const std::vector<ClipImage>& images, int num_threads) const;
   // MaskCLIP dense features: per patch (row-major over the grid), the last block's value path,
   // ln_post and the projection. Returns grid*grid x embed_dim.
   RowMatrix dense_features(const ClipImage& image, int num_threads) const;

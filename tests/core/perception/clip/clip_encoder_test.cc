@@ -79,6 +79,38 @@ TEST(ClipEncoderTest, ImageEmbeddingIsAUnitVectorAndDeterministic) {
   }
 }
 
+TEST(ClipEncoderTest, RepeatedPromptsComeFromTheCache) {
+  const ClipEncoder encoder(tiny_options("vit"));
+  const std::vector<float> first = encoder.encode_text("a photo of a stove.");
+  EXPECT_EQ(encoder.text_cache().hits(), 0u);
+  EXPECT_EQ(encoder.encode_text("a photo of a stove."), first);
+  EXPECT_EQ(encoder.text_cache().hits(), 1u);
+  ClipEncoderOptions uncached = tiny_options("vit");
+  uncached.text_cache_entries = 0;
+  const ClipEncoder plain(uncached);
+  EXPECT_EQ(plain.encode_text("a photo of a stove."), first);
+  EXPECT_EQ(plain.text_cache().size(), 0u);
+  uncached.text_cache_entries = -1;
+  EXPECT_THROW(ClipEncoder{uncached}, std::invalid_argument);
+}
+
+TEST(ClipEncoderTest, BatchedImagesMatchOneAtATime) {
+  for (const std::string arch : {"vit", "resnet"}) {
+    const ClipEncoder encoder(tiny_options(arch));
+    std::vector<cv::Mat> frames;
+    for (int i = 0; i < 3; ++i) frames.push_back(test_frame());
+    const std::vector<std::vector<float>> batched = encoder.encode_images(frames);
+    ASSERT_EQ(batched.size(), frames.size());
+    for (size_t i = 0; i < frames.size(); ++i) {
+      const std::vector<float> single = encoder.encode_image(frames[i]);
+      ASSERT_EQ(batched[i].size(), single.size());
+      for (size_t j = 0; j < single.size(); ++j) {
+        EXPECT_NEAR(batched[i][j], single[j], 1e-5f) << arch << " frame " << i << " value " << j;
+      }
+    }
+  }
+}
+
 TEST(ClipEncoderTest, RejectsMissingFiles) {
   ClipEncoderOptions options = tiny_options("vit");
   options.vocab = kClipDir + "absent.txt.gz";
