@@ -111,14 +111,16 @@ void PackedMatrix::multiply(const RowMatrix& x, int begin, int end, RowMatrix& y
     y.middleCols(begin, end - begin).setZero();
     return;
   }
+  // Per row block, each panel runs whole (all depth blocks) before the next: its weights stream
+  // sequentially, and a depth block of it stays in L1 while every row tile passes over it.
   for (int r0 = 0; r0 < rows; r0 += row_block) {
     const int r1 = std::min(rows, r0 + row_block);
-    for (int k0 = 0; k0 < in_; k0 += kDepthBlock) {
-      const int depth = std::min(kDepthBlock, in_ - k0);
-      for (int p = first_panel; p < last_panel; ++p) {
-        const int column = p * kGemmPanelColumns;
-        const int first = std::max(begin, column) - column;
-        const int count = std::min(end, column + kGemmPanelColumns) - column - first;
+    for (int p = first_panel; p < last_panel; ++p) {
+      const int column = p * kGemmPanelColumns;
+      const int first = std::max(begin, column) - column;
+      const int count = std::min(end, column + kGemmPanelColumns) - column - first;
+      for (int k0 = 0; k0 < in_; k0 += kDepthBlock) {
+        const int depth = std::min(kDepthBlock, in_ - k0);
         for (int r = r0; r < r1; r += tile_rows) {
           kernel_.tile(GemmTile{&x(r, k0), static_cast<size_t>(x.cols()),
                                 panel(p) + static_cast<size_t>(k0) * kGemmPanelColumns, depth,
