@@ -153,6 +153,80 @@ TEST(ClipModelTest, TheEnvironmentForcesAKernelVariant) {
   EXPECT_EQ(ClipModel::load(path, {1, kTinyTextHeads}).simd_level(), best_simd_level());
 }
 
+// References from server/tools/make_clip_test_references.py (PyTorch): BatchNorm running stats
+// and affine weights, LayerNorm weights and attention biases all far from their trivial values,
+// so that folding the BatchNorm and every bias is checked, on every kernel this CPU runs.
+const std::string kDataDir = std::string(VLPG_SOURCE_DIR) + "/tests/core/perception/clip/data/";
+
+class ClipModelNonTrivialReferenceTest : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(ClipModelNonTrivialReferenceTest, TheReferenceWeightsAreNotTrivial) {
+  const TensorMap weights = read_safetensors(kDataDir + GetParam() + ".safetensors");
+  const auto spread = [&](const std::string& name, float trivial) {
+    float most = 0.0f;
+    for (const float v : weights.at(name).values) most = std::max(most, std::abs(v - trivial));
+    return most;
+  };
+  if (GetParam() == "tiny_resnet") {
+    EXPECT_GT(spread("visual.layer1.0.bn2.running_mean", 0.0f), 0.05f);
+    EXPECT_GT(spread("visual.layer1.0.bn2.running_var", 1.0f), 0.3f);
+    EXPECT_GT(spread("visual.bn1.weight", 1.0f), 0.3f);
+    EXPECT_GT(spread("visual.attnpool.k_proj.bias", 0.0f), 0.01f);
+  } else {
+    EXPECT_GT(spread("visual.transformer.resblocks.0.ln_1.weight", 1.0f), 0.3f);
+    EXPECT_GT(spread("visual.transformer.resblocks.0.attn.in_proj_bias", 0.0f), 0.01f);
+    EXPECT_GT(spread("visual.transformer.resblocks.1.attn.out_proj.bias", 0.0f), 0.01f);
+  }
+  EXPECT_GT(spread("ln_final.bias", 0.0f), 0.1f);
+}
+
+TEST_P(ClipModelNonTrivialReferenceTest, ReproducesPyTorchOnEveryKernel) {
+  std::ifstream file(kDataDir + GetParam() + "_reference.json");
+  const nlohmann::json reference = nlohmann::json::parse(file);
+  const float tolerance = reference["tolerance"].get<float>();
+  for (const SimdLevel level : {SimdLevel::kScalar, SimdLevel::kAvx2, SimdLevel::kAvx512}) {
+    if (!simd_level_supported(level)) continue;
+    for (const int threads : {1, 2}) {
+      ClipModelOptions options{threads, kTinyTextHeads};
+      options.simd = level;
+      const ClipModel model = ClipModel::load(kDataDir + GetParam() + ".safetensors", options);
+      float image = 0.0f, text = 0.0f, dense = 0.0f, logits = 0.0f;
+      std::vector<Eigen::VectorXf> images;
+      for (size_t i = 0; i < reference["images_nchw"].size(); ++i) {
+        const ClipImage input = image_from(reference["images_nchw"][i]);
+        images.push_back(model.encode_image(input));
+        image = std::max(image, max_abs_error(images.back(), reference["image_features"][i]));
+        const RowMatrix features = model.dense_features(input);
+        const nlohmann::json& expected = reference["dense_features"][i];
+        ASSERT_EQ(features.rows(), static_cast<Eigen::Index>(expected.size()));
+        for (Eigen::Index r = 0; r < features.rows(); ++r) {
+          dense = std::max(dense, max_abs_error(features.row(r).transpose(), expected[r]));
+        }
+      }
+      for (size_t t = 0; t < reference["tokens"].size(); ++t) {
+        const Eigen::VectorXf features =
+            model.encode_text(reference["tokens"][t].get<std::vector<int>>());
+        text = std::max(text, max_abs_error(features, reference["text_features"][t]));
+        for (size_t i = 0; i < images.size(); ++i) {
+          const float logit = 100.0f * images[i].normalized().dot(features.normalized());
+          logits =
+              std::max(logits, std::abs(logit - reference["logits_per_image"][i][t].get<float>()));
+        }
+      }
+      std::cout << GetParam() << " " << simd_level_name(level) << " threads=" << threads
+                << " max abs error: image " << image << ", text " << text << ", dense " << dense
+                << ", logits " << logits << " (tolerance " << tolerance << ")\n";
+      EXPECT_LE(image, tolerance);
+      EXPECT_LE(text, tolerance);
+      EXPECT_LE(dense, tolerance);
+      EXPECT_LE(logits, 1e-3f);
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(NonTrivialModels, ClipModelNonTrivialReferenceTest,
+                         ::testing::Values("tiny_vit", "tiny_resnet"));
+
 TEST(ClipModelTest, TextWidthWithoutWholeHeadsIsRejected) {
   // The tiny text width 32 gives 32 / 64 = 0 heads by build_model's rule.
   EXPECT_THROW(ClipModel::load(kTinyDir + "vit.safetensors", {1, 0}), ClipConfigError);
