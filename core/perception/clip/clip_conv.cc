@@ -8,20 +8,25 @@ namespace {
 
 constexpr float kBatchNormEpsilon = 1e-5f;  // nn.BatchNorm2d's default, as CLIP uses it.
 
-// One row per output pixel holding its kernel*kernel*in receptive field, zeros outside 'x'.
+// One row per output pixel holding its kernel*kernel*in receptive field, zeros outside 'x'
+// (written where they fall: zero-filling the whole matrix first cost a pass over it).
 RowMatrix im2col(const Conv2d& conv, const FeatureMap& x, int out_height, int out_width) {
-  RowMatrix cols = RowMatrix::Zero(out_height * out_width, conv.kernel * conv.kernel * conv.in);
+  const int taps = conv.kernel * conv.kernel;
+  RowMatrix cols(out_height * out_width, taps * conv.in);
   for (int oy = 0; oy < out_height; ++oy) {
     for (int ox = 0; ox < out_width; ++ox) {
       float* row = cols.row(oy * out_width + ox).data();
       for (int ky = 0; ky < conv.kernel; ++ky) {
         const int iy = oy * conv.stride - conv.padding + ky;
-        if (iy < 0 || iy >= x.height) continue;
         for (int kx = 0; kx < conv.kernel; ++kx) {
           const int ix = ox * conv.stride - conv.padding + kx;
-          if (ix < 0 || ix >= x.width) continue;
-          const float* src = x.pixels.row(iy * x.width + ix).data();
-          std::copy(src, src + conv.in, row + (ky * conv.kernel + kx) * conv.in);
+          float* dst = row + (ky * conv.kernel + kx) * conv.in;
+          if (iy < 0 || iy >= x.height || ix < 0 || ix >= x.width) {
+            std::fill(dst, dst + conv.in, 0.0f);
+          } else {
+            const float* src = x.pixels.row(iy * x.width + ix).data();
+            std::copy(src, src + conv.in, dst);
+          }
         }
       }
     }
