@@ -38,6 +38,27 @@ GraphStore GraphStore::open(const std::filesystem::path& path, const GraphStoreO
   return GraphStore(std::make_unique<Database>(open_writer(path, options)));
 }
 
+GraphStore GraphStore::open_read_only(const std::filesystem::path& path,
+                                      const GraphStoreOptions& options) {
+  options.validate();
+  DatabaseOptions db_options;
+  db_options.read_only = true;
+  db_options.create_if_missing = false;
+  db_options.busy_timeout_ms = options.busy_timeout_ms;
+  db_options.mmap_size_bytes = options.mmap_size_bytes;
+  db_options.log_open = options.log_open;
+  return GraphStore(std::make_unique<Database>(path, db_options));
+}
+
+std::optional<GraphId> GraphStore::find_graph(std::string_view site_name,
+                                              std::string_view encoder_id) {
+  Statement q = db_->prepare(
+      "SELECT g.id FROM graphs g JOIN sites s ON s.id = g.site_id WHERE s.name = ?1 AND "
+      "g.encoder_id = ?2");
+  if (!q.bind(1, site_name).bind(2, encoder_id).step()) return std::nullopt;
+  return GraphId{q.column_int64(0)};
+}
+
 void GraphStore::register_encoder(std::string_view id, int dim, std::string_view description) {
   if (dim <= 0) {
     throw DbError(DbErrorCode::kWrongDim,

@@ -47,6 +47,11 @@ class GraphStore {
   static GraphStore open(const std::filesystem::path& path, const GraphStoreOptions& options = {});
   // Over 'writer', the migrated write connection of a StoreFile, which must outlive this.
   explicit GraphStore(Database& writer) : db_(&writer) {}
+  // A reader of an existing file, for tools that only query (no writer is opened, nothing is
+  // created or migrated): only the load and lookup methods work. DbError kIo when 'path' does
+  // not exist or cannot be read.
+  static GraphStore open_read_only(const std::filesystem::path& path,
+                                   const GraphStoreOptions& options = {});
 
   const std::filesystem::path& path() const { return db_->path(); }
 
@@ -58,6 +63,8 @@ class GraphStore {
   // kUnknownSite, kUnknownEncoder.
   GraphId ensure_graph(SiteId site, std::string_view encoder_id);
   GraphInfo graph_info(GraphId graph);  // kUnknownGraph.
+  // The graph of site 'site_name' in 'encoder_id''s space, if the file has one (reads only).
+  std::optional<GraphId> find_graph(std::string_view site_name, std::string_view encoder_id);
   // Every graph of 'site' (one per encoder), by id.
   std::vector<GraphInfo> graphs_of_site(SiteId site);
 

@@ -137,6 +137,19 @@ std::optional<std::string> MissionStore::latest_probability_map(std::int64_t mis
   return q.column_text(0);
 }
 
+std::optional<std::string> MissionStore::final_frame_jpeg(std::int64_t mission) {
+  Statement q = db_.prepare(
+      "SELECT json_extract(payload, '$.frame.jpeg') FROM mission_events WHERE mission_id = ?1 "
+      "AND type IN (?2, ?3, ?4) AND json_extract(payload, '$.frame.jpeg') IS NOT NULL ORDER BY "
+      "seq DESC LIMIT 1");
+  q.bind(1, mission)
+      .bind(2, to_string(MissionEventKind::kSucceeded))
+      .bind(3, to_string(MissionEventKind::kCanceled))
+      .bind(4, to_string(MissionEventKind::kAborted));
+  if (!q.step()) return std::nullopt;
+  return q.column_text(0);
+}
+
 std::map<MissionState, int> MissionStore::count_by_state() {
   Statement q = db_.prepare("SELECT state, COUNT(*) FROM missions GROUP BY state");
   std::map<MissionState, int> counts;

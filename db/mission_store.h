@@ -66,6 +66,9 @@ class MissionStore {
   // The JSON text of the 'probability_map' member of the newest event of 'mission' that has
   // one, extracted by SQLite (the events are not read back); nullopt when none has.
   std::optional<std::string> latest_probability_map(std::int64_t mission);
+  // The base64 text of the 'frame.jpeg' member of the end event of 'mission' (the camera frame
+  // it ended on); nullopt while it runs or when the robot sent no frame.
+  std::optional<std::string> final_frame_jpeg(std::int64_t mission);
   // Missions per state (states without missions are absent), one indexed query.
   std::map<MissionState, int> count_by_state();
   // The highest seq written so far (0 when none).

@@ -65,7 +65,7 @@ void MissionController::start() {
   ViewpointQueryResult r = query.run(*context_.graph, {context_.encoder->id(), prompt, other});
   if (r.clusters.empty()) {
     finish(MissionState::kAborted, MissionFailure::kNotFound,
-           "no cluster of VLPG views matches \"" + object_ + "\"");
+           "\"" + object_ + "\" not found in the graph");
     return;
   }
   begin(std::move(r.clusters));
@@ -76,7 +76,7 @@ void MissionController::start_with_clusters(std::vector<ViewpointCluster> cluste
   set_phase(MissionPhase::kQuery, "querying the VLPG for \"" + object_ + "\"");
   if (clusters.empty()) {
     finish(MissionState::kAborted, MissionFailure::kNotFound,
-           "no cluster of VLPG views matches \"" + object_ + "\"");
+           "\"" + object_ + "\" not found in the graph");
     return;
   }
   begin(std::move(clusters));

@@ -45,6 +45,10 @@ nlohmann::json event_payload(const MissionEvent& event) {
   return j;
 }
 
+std::string mission_frame_path(std::int64_t id) {
+  return "/api/v1/missions/" + std::to_string(id) + "/frame.jpg";
+}
+
 nlohmann::json mission_json(const MissionRow& row) {
   nlohmann::json result = nlohmann::json::parse(row.result, nullptr, false);
   if (result.is_discarded()) result = nlohmann::json::object();

@@ -3,6 +3,7 @@
 
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <string>
 
 #include "core/geometry/pose2.h"
 #include "core/nav/mission_types.h"
@@ -20,6 +21,8 @@ nlohmann::json detection_json(const Detection& detection);
 nlohmann::json probability_map_json(const ProbabilityMapSnapshot& map);
 // The payload stored with and streamed for a controller event (without the mission id).
 nlohmann::json event_payload(const MissionEvent& event);
+// Where the frame a mission ended on is served: /api/v1/missions/<id>/frame.jpg.
+std::string mission_frame_path(std::int64_t id);
 // A stored mission: its row with 'result' parsed.
 nlohmann::json mission_json(const MissionRow& row);
 // A stored event: {"seq","mission_id","stamp","type","payload"}.

@@ -1,5 +1,6 @@
 // /api/v1/missions and /api/v1/events (README "API"): missions after ROS 2 actions, their
-// stored events for resync by seq, and a mission's probability map as JSON or PNG.
+// stored events for resync by seq, a mission's probability map as JSON or PNG and the camera
+// frame it ended on.
 
 #include "server/api/mission_routes.h"
 
@@ -123,6 +124,21 @@ http::HttpResponse probability_png(const json& map) {
   return response;
 }
 
+// The camera frame mission 'id' ended on, its box drawn (the result's seen.frame).
+http::HttpResponse final_frame(MissionService& missions, std::int64_t id) {
+  existing(missions, id);
+  std::optional<std::string> jpeg = missions.final_frame(id);
+  if (!jpeg) {
+    throw ApiError(404, "not_found",
+                   "mission " + std::to_string(id) + " has no final frame (running, or no camera)",
+                   "id");
+  }
+  http::HttpResponse response;
+  response.content_type = "image/jpeg";
+  response.body = std::move(*jpeg);
+  return response;
+}
+
 }  // namespace
 
 void register_mission_routes(http::Router& router, MissionService& missions) {
@@ -151,6 +167,8 @@ void register_mission_routes(http::Router& router, MissionService& missions) {
              [m](const RouteRequest& r) {
                return http::json_response(200, probability_map_or_404(*m, mission_id(r)));
              });
+  router.add("GET", "/api/v1/missions/{id}/frame.jpg", RouteAccess::kRead,
+             [m](const RouteRequest& r) { return final_frame(*m, mission_id(r)); });
   router.add("GET", "/api/v1/missions/{id}/probability_map.png", RouteAccess::kRead,
              [m](const RouteRequest& r) {
                return probability_png(probability_map_or_404(*m, mission_id(r)));

@@ -1,11 +1,9 @@
-#include <algorithm>
 #include <nlohmann/json.hpp>
 #include <string>
 
 #include "server/api/error_mapping.h"
-#include "server/api/pose_json.h"
-#include "server/api/scored_node_json.h"
 #include "server/api/serve_context.h"
+#include "server/api/viewpoint_query_json.h"
 #include "server/http/api_error.h"
 #include "server/http/json_body.h"
 
@@ -16,35 +14,6 @@ using http::ApiError;
 using nlohmann::json;
 
 constexpr std::size_t kMaxObjectBytes = 200;
-
-// 'r' as queried: its clusters and noise are those at or above 'min_probability' already.
-json result_json(const std::string& object, int k, double min_probability,
-                 const ViewpointQueryResult& r) {
-  double max_probability = 0.0;
-  for (const ScoredNode& n : r.top_k) max_probability = std::max(max_probability, n.probability);
-  json clusters = json::array();
-  int rank = 1;
-  for (const ViewpointCluster& c : r.clusters) {
-    json members = json::array();
-    for (const ScoredNode& m : c.members) members.push_back(scored_node_json(m));
-    clusters.push_back({{"rank", rank++},
-                        {"size", c.members.size()},
-                        {"best_viewpoint", pose_json(c.best.pose)},
-                        {"best_node", scored_node_json(c.best)},
-                        {"confidence", c.confidence},
-                        {"overlap_m2", c.overlap_m2},
-                        {"members", members}});
-  }
-  json noise = json::array();
-  for (const ScoredNode& n : r.noise) noise.push_back(scored_node_json(n));
-  return {{"object", object},
-          {"k", k},
-          {"min_probability", min_probability},
-          {"max_probability", max_probability},
-          {"top_k_size", r.top_k.size()},
-          {"clusters", clusters},
-          {"noise", noise}};
-}
 
 http::HttpResponse viewpoints(ServeContext& context, const http::RouteRequest& request) {
   const json body = http::parse_object_body(request.http);
@@ -71,8 +40,8 @@ http::HttpResponse viewpoints(ServeContext& context, const http::RouteRequest& r
     throw ApiError(422, "invalid_value", "min_probability must be in [0, 1]", "min_probability");
   }
   try {
-    return http::json_response(
-        200, result_json(object, k, options.min_probability, context.graph.query(object, options)));
+    return http::json_response(200, viewpoint_result_json(object, k, options.min_probability,
+                                                          context.graph.query(object, options)));
   } catch (const GraphError& e) {
     throw to_api_error(e);
   }

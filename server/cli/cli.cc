@@ -1,10 +1,14 @@
 #include "server/cli/cli.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <iomanip>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
+#include <stdexcept>
 
 #include "core/geometry/angle.h"
 #include "core/graph/graph_error.h"
@@ -13,7 +17,7 @@
 #include "core/perception/query_prompt.h"
 #include "db/db_error.h"
 #include "db/graph_store.h"
-#include "server/api/scored_node_json.h"
+#include "server/api/viewpoint_query_json.h"
 #include "server/cli/cli_options.h"
 #include "server/cli/eval_command.h"
 #include "server/cli/explore_command.h"
@@ -21,18 +25,17 @@
 #include "server/cli/serve_command.h"
 #include "server/cli/sim_robot_command.h"
 #include "server/cli/version.h"
+#include "server/service/graph_service.h"
 #include "server/world/world_json.h"
 #include "server/world/world_writer.h"
 
 namespace vlpg::server {
 namespace {
 
-struct Session {
-  World world;
-  std::unique_ptr<SimEncoder> encoder;  // Encoders are not movable (they own their space).
-  GraphStore store;
-  GraphId graph_id;
-  PoseGraph graph;
+// A file that cannot be queried (missing); the message says how to build one. Exit code 1.
+class CommandError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
 };
 
 PoseGraphOptions graph_options(const CliOptions& o, const Encoder& encoder) {
@@ -43,11 +46,14 @@ PoseGraphOptions graph_options(const CliOptions& o, const Encoder& encoder) {
   return g;
 }
 
-FovOptions fov_options(const CliOptions& o) {
-  FovOptions f;
-  f.max_range_m = o.fov_range_m;
-  return f;
-}
+// The world and its graph opened for writing: `survey`.
+struct Session {
+  World world;
+  std::unique_ptr<SimEncoder> encoder;  // Encoders are not movable (they own their space).
+  GraphStore store;
+  GraphId graph_id;
+  PoseGraph graph;
+};
 
 Session open_session(const CliOptions& o) {
   World world = load_world(o.world);
@@ -55,11 +61,36 @@ Session open_session(const CliOptions& o) {
   GraphStore store = GraphStore::open(o.db);
   store.register_encoder(encoder->id(), encoder->dim(),
                          "simulated concept encoder (stand-in for CLIP, docs/architecture.md)");
-  const SiteId site = store.ensure_site(o.world.filename().string());
+  const SiteId site = store.ensure_site(world_site_name(o.world));
   const GraphId graph_id = store.ensure_graph(site, encoder->id());
   store.save_map(site, "map", world.map);
   PoseGraph graph = store.load_graph(graph_id, graph_options(o, *encoder));
   return {std::move(world), std::move(encoder), std::move(store), graph_id, std::move(graph)};
+}
+
+// The world and its graph read from an existing file, no writer opened: `query`, `demo`.
+struct QueryGraph {
+  World world;
+  std::unique_ptr<SimEncoder> encoder;
+  PoseGraph graph;
+};
+
+// 'log_open': write the store's "opened" line (once per file and process).
+QueryGraph open_for_query(const CliOptions& o, bool log_open) {
+  if (!std::filesystem::exists(o.db)) {
+    throw CommandError(o.db.string() +
+                       ": no such graph file; build one with `vlpg-nav explore --db " +
+                       o.db.string() + "` (or run `vlpg-nav demo`)");
+  }
+  World world = load_world(o.world);
+  auto encoder = std::make_unique<SimEncoder>(world.objects, SimEncoderOptions{});
+  GraphStoreOptions store_options;
+  store_options.log_open = log_open;
+  GraphStore store = GraphStore::open_read_only(o.db, store_options);
+  const PoseGraphOptions options = graph_options(o, *encoder);
+  const std::optional<GraphId> id = store.find_graph(world_site_name(o.world), encoder->id());
+  PoseGraph graph = id ? store.load_graph(*id, options) : PoseGraph(options);
+  return {std::move(world), std::move(encoder), std::move(graph)};
 }
 
 void build(const CliOptions& o, Session& s, std::ostream& err) {
@@ -89,22 +120,16 @@ int explore(const CliOptions& o, std::ostream& err) {
   return run_explore(o.world, o.db, options, err);
 }
 
-nlohmann::json to_json(const std::string& object, const ViewpointQueryResult& r) {
-  nlohmann::json clusters = nlohmann::json::array();
-  for (const ViewpointCluster& c : r.clusters) {
-    nlohmann::json members = nlohmann::json::array();
-    for (const ScoredNode& m : c.members) members.push_back(m.id);
-    clusters.push_back({{"best_viewpoint", scored_node_json(c.best)},
-                        {"confidence", c.confidence},
-                        {"overlap_m2", c.overlap_m2},
-                        {"members", members}});
-  }
-  nlohmann::json noise = nlohmann::json::array();
-  for (const ScoredNode& n : r.noise) noise.push_back(scored_node_json(n));
-  return {{"object", object}, {"clusters", clusters}, {"noise", noise}};
-}
-
 void print_table(const std::string& object, const ViewpointQueryResult& r, std::ostream& out) {
+  if (r.clusters.empty()) {
+    double best = 0.0;
+    for (const ScoredNode& n : r.top_k) best = std::max(best, n.probability);
+    char line[96];
+    std::snprintf(line, sizeof line, " (best p(object) %.3f among the top %zu)\n", best,
+                  r.top_k.size());
+    out << not_found_in_graph(object) << line;
+    return;
+  }
   out << "\"" << object << "\": " << r.clusters.size() << " cluster(s), " << r.noise.size()
       << " noise node(s) among the top " << r.top_k.size() << "\n";
   out << "  rank  size  confidence  best viewpoint x, y [m], heading [deg]  overlap [m2]"
@@ -120,35 +145,32 @@ void print_table(const std::string& object, const ViewpointQueryResult& r, std::
   }
 }
 
-void query(const CliOptions& o, Session& s, std::ostream& out) {
-  ViewpointQueryOptions q;
-  q.top_k = o.top_k;
-  q.fov = fov_options(o);
-  q.dbscan = {o.cluster_eps, o.min_samples};
-  ViewpointQuery viewpoint_query(s.world.map, q);
-  const std::vector<float> other = s.encoder->encode_text(other_prompt());
+// Answers every object of 'o' as POST /api/v1/viewpoints does (same options, same JSON);
+// returns how many were not found in the graph.
+int query(const CliOptions& o, QueryGraph& g, std::ostream& out) {
+  const ViewpointQueryOptions q =
+      service_query_options(o.top_k, o.fov_range_m, o.cluster_eps, o.min_samples);
+  ViewpointQuery viewpoint_query(g.world.map, q);
+  const std::vector<float> other = g.encoder->encode_text(other_prompt());
   nlohmann::json results = nlohmann::json::array();
+  int not_found = 0;
   for (const std::string& object : o.objects) {
-    const std::vector<float> prompt = s.encoder->encode_text(object_prompt(object));
-    const ViewpointQueryResult r = viewpoint_query.run(s.graph, {s.encoder->id(), prompt, other});
+    const std::vector<float> prompt = g.encoder->encode_text(object_prompt(object));
+    const ViewpointQueryResult r = viewpoint_query.run(g.graph, {g.encoder->id(), prompt, other});
+    if (r.clusters.empty()) ++not_found;
     if (o.json) {
-      results.push_back(to_json(object, r));
+      results.push_back(viewpoint_result_json(object, q.top_k, q.min_probability, r));
     } else {
       print_table(object, r, out);
     }
   }
   if (o.json) out << results.dump(2) << "\n";
+  return not_found;
 }
 
 int run(const CliOptions& o, std::ostream& out, std::ostream& err) {
   if (o.command == "help") {
     out << cli_usage();
-    out << "  vlpg-nav serve [--config FILE] [--KEY VALUE]...  the REST/WebSocket service (serve "
-           "--help)\n";
-    out << "  vlpg-nav eval [--world DIR] [--methods all|LIST] [--episodes N] ...  the paper's "
-           "evaluation (eval --help)\n";
-    out << "  vlpg-nav sim-robot --connect ws://HOST:PORT/api/v1/robot ...  the simulated robot "
-           "as its own process on the robot link (sim-robot --help)\n";
     return 0;
   }
   if (o.command == "version") {
@@ -163,21 +185,28 @@ int run(const CliOptions& o, std::ostream& out, std::ostream& err) {
     return 0;
   }
   if (o.command == "explore") return explore(o, err);
-  auto s = std::make_unique<Session>(open_session(o));
   if (o.command == "survey") {
-    build(o, *s, err);
+    Session s = open_session(o);
+    build(o, s, err);
     return 0;
   }
-  if (o.command == "demo" && s->graph.size() == 0) {
-    s.reset();  // The explorer opens the file's single writer itself.
+  // query, demo: read-only; demo explores first when the file has no graph yet.
+  bool opened = false;  // The store logs its "opened" line once per file.
+  if (o.command == "demo" && !std::filesystem::exists(o.db)) {
     explore(o, err);
-    s = std::make_unique<Session>(open_session(o));
+    opened = true;
+  }
+  QueryGraph g = open_for_query(o, !opened);
+  if (o.command == "demo" && g.graph.size() == 0) {
+    explore(o, err);
+    g = open_for_query(o, false);
   }
   CliOptions q = o;
   if (q.objects.empty()) q.objects = {"stove", "tv", "cradle", "couch"};
-  err << "graph: " << s->graph.size() << " nodes, encoder " << s->encoder->id() << "\n";
-  query(q, *s, out);
-  return 0;
+  err << "graph: " << g.graph.size() << " nodes, encoder " << g.encoder->id() << "\n";
+  const int not_found = query(q, g, out);
+  // A demo shows what it finds; a query a script runs fails when an object is not found.
+  return o.command == "query" && not_found > 0 ? 1 : 0;
 }
 
 }  // namespace
@@ -190,6 +219,7 @@ int run_cli(std::span<const std::string> args, std::ostream& out, std::ostream& 
     return run(parse_cli(args), out, err);
   } catch (const UsageError& e) {
     err << "vlpg-nav: " << e.what() << "\n";
+    if (args.empty()) err << "\n" << cli_usage();
     return 2;
   } catch (const std::exception& e) {  // Typed errors name their values; report and fail.
     err << "vlpg-nav: " << e.what() << "\n";

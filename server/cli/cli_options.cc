@@ -1,7 +1,10 @@
 #include "server/cli/cli_options.h"
 
+#include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
+#include <string_view>
 
 namespace vlpg::server {
 
@@ -40,10 +43,22 @@ Pose2 parse_pose(const std::string& flag, const std::string& value) {
   return {v[0], v[1], v[2]};
 }
 
+namespace {
+
+// Whether 'flag' is one of the flags with a value that 'command' takes.
+bool takes_value(const std::string& command, const std::string& flag) {
+  static constexpr std::array<std::string_view, 10> kCommon = {
+      "--world", "--start",   "--db",          "--object",      "--k",
+      "--eps",   "--spacing", "--cluster-eps", "--min-samples", "--range"};
+  if (flag == "--spec" || flag == "--out") return command == "world";
+  return std::find(kCommon.begin(), kCommon.end(), flag) != kCommon.end();
+}
+
+}  // namespace
+
 CliOptions parse_cli(std::span<const std::string> args) {
   CliOptions o;
-  if (args.empty())
-    throw UsageError("missing command (demo, explore, survey, query, world); see --help");
+  if (args.empty()) throw UsageError("missing command; the commands are:");
   o.command = args[0];
   if (o.command == "--help" || o.command == "-h") o.command = "help";
   if (o.command == "--version") o.command = "version";
@@ -65,6 +80,7 @@ CliOptions parse_cli(std::span<const std::string> args) {
       o.json = true;
       continue;
     }
+    if (!takes_value(o.command, flag)) throw UsageError("unknown flag " + flag + "; see --help");
     if (i + 1 >= args.size()) throw UsageError(flag + ": missing value");
     const std::string& value = args[++i];
     if (flag == "--world") {
@@ -94,7 +110,7 @@ CliOptions parse_cli(std::span<const std::string> args) {
     } else if (flag == "--range") {
       o.fov_range_m = parse_double(flag, value, 0.0);
     } else {
-      throw UsageError("unknown flag '" + flag + "'; see --help");
+      throw UsageError("unknown flag " + flag + "; see --help");
     }
   }
   if (o.command == "world" && (o.spec.empty() || o.out.empty())) {
@@ -109,7 +125,10 @@ CliOptions parse_cli(std::span<const std::string> args) {
 std::string cli_usage() {
   return R"(vlpg-nav: find and frame objects named in plain text with a visual-language pose graph.
 
-Usage:
+Commands:
+  vlpg-nav serve [--config FILE] [--KEY VALUE]...  the REST/WebSocket service and the dashboard
+                 on http://127.0.0.1:8080; explores the world first when the graph is empty
+                 (settings: serve --help)
   vlpg-nav demo  [--world DIR] [--db FILE] [--object PHRASE]...  explore the world if the file
                  has no graph, then answer queries (default objects: stove, tv, cradle, couch)
   vlpg-nav explore [--world DIR] [--db FILE] [--eps E] [--start X,Y,THETA]  drive the simulated
@@ -118,15 +137,21 @@ Usage:
   vlpg-nav survey [--world DIR] [--db FILE] [--eps E] [--spacing M]  the same from a lattice of
                  viewpoints over the free space (no robot)
   vlpg-nav query [--world DIR] [--db FILE] --object PHRASE... [--k K] [--json]  rank viewpoint
-                 clusters for each phrase (paper eqs. 3-4) without moving
+                 clusters for each phrase (paper eqs. 3-4) without moving, as POST
+                 /api/v1/viewpoints does; exit code 1 when a phrase is not found in the graph
+  vlpg-nav eval [--world DIR] [--methods all|LIST] [--episodes N] ...  the paper's evaluation
+                 (eval --help)
+  vlpg-nav sim-robot --connect ws://HOST:PORT/api/v1/robot ...  the simulated robot as its own
+                 process on the robot link (sim-robot --help)
   vlpg-nav world generate --spec FILE --out DIR  rasterize a world geometry spec (house.json)
                  into a world folder (map.yaml, map.pgm, objects.json)
   vlpg-nav --help | --version
 
-Flags:
-  --world DIR     world folder with map.yaml, map.pgm, objects.json
-                  (default server/worlds/two_bedroom_house)
-  --db FILE       SQLite file (default vlpg.db; created when missing)
+Flags of demo, explore, survey and query:
+  --world DIR     world folder with map.yaml, map.pgm, objects.json (default: the shipped
+                  two_bedroom_house, found beside the executable or in /usr/share/vlpg-nav)
+  --db FILE       SQLite file of the graph (default vlpg.sqlite, as serve; explore, survey and
+                  demo create it, query refuses a missing one)
   --object PHRASE object to look for, repeatable ("stove", "bar stool")
   --k K           top-k nodes kept after scoring (default 20)
   --eps E         novelty threshold of eq. 2, cosine similarity (default 0.995)
@@ -136,7 +161,7 @@ Flags:
   --range M       camera range of the FOVs in metres (default 4)
   --cluster-eps E DBSCAN eps on (x, y, cos t, sin t) (default 0.75)
   --min-samples N DBSCAN min_samples, the point itself included (default 3)
-  --json          print query results as JSON
+  --json          print query results as JSON, the shape of POST /api/v1/viewpoints
 )";
 }
 

@@ -10,6 +10,7 @@
 
 #include "core/geometry/pose2.h"
 #include "core/graph/pose_graph.h"
+#include "server/service/serve_options.h"
 
 namespace vlpg::server {
 
@@ -21,13 +22,13 @@ class UsageError : public std::runtime_error {
 
 struct CliOptions {
   std::string command;  // demo | explore | survey | query | world | help | version.
-  // World folder; the default world ships with the service (relative to the repository).
-  std::filesystem::path world = "server/worlds/two_bedroom_house";
-  std::filesystem::path spec;            // world generate: the geometry spec (house.json).
-  std::filesystem::path out;             // world generate: the world folder to write.
-  std::filesystem::path db = "vlpg.db";  // SQLite file holding the graph.
-  std::vector<std::string> objects;      // Object phrases to query.
-  int top_k = 20;                        // Nodes kept after scoring.
+  // World folder; the default world ships with the executable (install_paths.h).
+  std::filesystem::path world = default_world_dir();
+  std::filesystem::path spec;                 // world generate: the geometry spec (house.json).
+  std::filesystem::path out;                  // world generate: the world folder to write.
+  std::filesystem::path db = kDefaultDbFile;  // SQLite file holding the graph.
+  std::vector<std::string> objects;           // Object phrases to query.
+  int top_k = 20;                             // Nodes kept after scoring.
   double novelty_eps = PoseGraphOptions{}.novelty_eps;  // Paper eq. 2 threshold.
   double spacing_m = 0.35;                              // Survey lattice spacing, metres.
   double fov_range_m = 4.0;                             // Camera range for FOVs.

@@ -100,7 +100,7 @@ std::string format_duration(double seconds) {
 
 std::string eval_usage() {
   return R"(vlpg-nav eval: the paper's evaluation (Sec. V) with the simulated robot.
-  --world DIR            world folder (default server/worlds/two_bedroom_house)
+  --world DIR            world folder (default: the shipped two_bedroom_house)
   --out DIR              report folder: episodes.jsonl, report.md, figures/ (default eval-out)
   --db FILE              the VLPG; explored first when empty (default <out>/graph.sqlite)
   --methods LIST|all     frontier,vlpg,vlpg_centering,vlpg_nav,vlpg_nav_fallback (default all)

@@ -13,12 +13,13 @@
 #include "core/eval/episode_runner.h"
 #include "core/eval/eval_method.h"
 #include "core/eval/scenario.h"
+#include "server/service/install_paths.h"
 
 namespace vlpg::server {
 
 // `vlpg-nav eval`: the paper's evaluation (Sec. V) in one world.
 struct EvalCommandOptions {
-  std::filesystem::path world = "server/worlds/two_bedroom_house";  // World folder.
+  std::filesystem::path world = default_world_dir();  // World folder (the shipped house).
   std::filesystem::path out = "eval-out";  // Report folder (episodes.jsonl, report.md, figures/).
   // The VLPG; built by exploration when empty or missing. Default: <out>/graph.sqlite.
   std::filesystem::path db;

@@ -8,6 +8,7 @@
 #include "server/cli/explore_command.h"
 #include "server/http/json_log.h"
 #include "server/robot/sim_robot_client.h"
+#include "server/service/install_paths.h"
 #include "server/world/world_json.h"
 
 namespace vlpg::server {
@@ -15,7 +16,7 @@ namespace {
 
 struct SimRobotArgs {
   robot::SimRobotClientOptions client;
-  std::filesystem::path world = "server/worlds/two_bedroom_house";
+  std::filesystem::path world = default_world_dir();
   std::optional<Pose2> start;
 };
 
@@ -25,7 +26,7 @@ constexpr char kUsage[] =
     "--robot remote drives it). Reconnects whenever the link drops; stops on SIGINT/SIGTERM.\n"
     "  --connect URL        the service's robot link (required)\n"
     "  --token TOKEN        the service's bearer token (default: $VLPG_TOKEN)\n"
-    "  --world DIR          world folder (default server/worlds/two_bedroom_house)\n"
+    "  --world DIR          world folder (default: the shipped two_bedroom_house)\n"
     "  --start x,y,theta    start pose, m, m, rad (default: the world's default start)\n"
     "  --rate R             simulated seconds per wall second (default 1)\n"
     "  --name NAME          the robot's name in hello (default sim-robot)\n";

@@ -31,6 +31,12 @@ std::optional<cv::Mat> RemoteRobotDriver::take_frame() {
   const RobotSnapshot& s = robot_.snapshot();
   if (!s.frame || s.frame_count == frames_taken_) return std::nullopt;
   frames_taken_ = s.frame_count;
+  return latest_frame();
+}
+
+std::optional<cv::Mat> RemoteRobotDriver::latest_frame() {
+  const RobotSnapshot& s = robot_.snapshot();
+  if (!s.frame) return std::nullopt;
   const auto* data = reinterpret_cast<const unsigned char*>(s.frame->jpeg.data());
   try {
     return decode_image({data, s.frame->jpeg.size()});

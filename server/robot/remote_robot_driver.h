@@ -27,6 +27,7 @@ class RemoteRobotDriver final : public RobotDriver {
   void interrupt() override { link_.interrupt(); }
   // The robot's newest JPEG frame, decoded; nothing when no new one arrived.
   std::optional<cv::Mat> take_frame() override;
+  std::optional<cv::Mat> latest_frame() override;
   std::optional<Pose2> true_pose() const override;
   std::optional<GraphView> graph_view(std::uint64_t) override { return std::nullopt; }
 

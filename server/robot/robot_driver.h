@@ -43,6 +43,9 @@ class RobotDriver {
   virtual void interrupt() = 0;
   // A new camera frame to stream (8-bit BGR), if there is one since the last call.
   virtual std::optional<cv::Mat> take_frame() = 0;
+  // The newest camera frame whether or not take_frame() returned it already (the frame a
+  // mission ends on), if the robot sent any.
+  virtual std::optional<cv::Mat> latest_frame() = 0;
   // The true pose: simulation only (the in-process robot, or a simulated remote one that
   // reports it).
   virtual std::optional<Pose2> true_pose() const = 0;

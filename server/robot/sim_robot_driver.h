@@ -27,6 +27,7 @@ class SimRobotDriver final : public RobotDriver {
   bool cycle() override;
   void interrupt() override;
   std::optional<cv::Mat> take_frame() override { return robot_.render_frame(); }
+  std::optional<cv::Mat> latest_frame() override { return robot_.render_frame(); }
   std::optional<Pose2> true_pose() const override { return robot_.true_pose(); }
   std::optional<GraphView> graph_view(std::uint64_t seed) override;
 

@@ -15,6 +15,17 @@
 
 namespace vlpg::server {
 
+std::vector<unsigned char> boxed_jpeg(cv::Mat& frame, const std::optional<Detection>& detection,
+                                      int jpeg_quality) {
+  if (detection) {
+    const Detection& d = *detection;
+    draw_box(frame, d.u_min, d.v_min, d.u_max, d.v_max, d.label);
+  }
+  std::vector<unsigned char> jpeg;
+  cv::imencode(".jpg", frame, jpeg, {cv::IMWRITE_JPEG_QUALITY, jpeg_quality});
+  return jpeg;
+}
+
 FramePublisher::FramePublisher(std::shared_ptr<http::StreamHub> hub, double period_s,
                                int jpeg_quality)
     : hub_(std::move(hub)), period_s_(period_s), jpeg_quality_(jpeg_quality) {}
@@ -33,14 +44,13 @@ void FramePublisher::publish(robot::RobotDriver& driver, double now_s, const Mis
   data["object"] = run ? nlohmann::json(run->object()) : nlohmann::json();
   data["detection"] = nullptr;
   data["pixel_error_px"] = nullptr;
-  if (run && run->controller().last_detection()) {
-    const Detection& d = *run->controller().last_detection();
-    draw_box(frame, d.u_min, d.v_min, d.u_max, d.v_max, d.label);
-    data["detection"] = detection_json(d);
-    data["pixel_error_px"] = pixel_error_px(d, frame.cols);
+  const std::optional<Detection> detection =
+      run ? run->controller().last_detection() : std::nullopt;
+  if (detection) {
+    data["detection"] = detection_json(*detection);
+    data["pixel_error_px"] = pixel_error_px(*detection, frame.cols);
   }
-  std::vector<unsigned char> jpeg;
-  cv::imencode(".jpg", frame, jpeg, {cv::IMWRITE_JPEG_QUALITY, jpeg_quality_});
+  const std::vector<unsigned char> jpeg = boxed_jpeg(frame, detection, jpeg_quality_);
   data["jpeg"] = http::base64_encode(
       std::string_view(reinterpret_cast<const char*>(jpeg.data()), jpeg.size()));
   hub_->publish(http::StreamTopic::kFrame, data);

@@ -2,12 +2,21 @@
 #define VLPG_SERVER_SERVICE_FRAME_PUBLISHER_H_
 
 #include <memory>
+#include <opencv2/core.hpp>
+#include <optional>
+#include <vector>
 
+#include "core/perception/detection.h"
 #include "server/http/stream_hub.h"
 #include "server/robot/robot_driver.h"
 #include "server/service/mission_run.h"
 
 namespace vlpg::server {
+
+// 'frame' (8-bit BGR, drawn on) with 'detection' boxed when set, as JPEG of 'jpeg_quality'
+// (1..100): the streamed frames and the one a mission ends on look alike.
+std::vector<unsigned char> boxed_jpeg(cv::Mat& frame, const std::optional<Detection>& detection,
+                                      int jpeg_quality);
 
 // Streams the robot's camera on the "frame" topic as JPEG (base64 in JSON), every
 // 'period_s' of robot time and only while a client listens, with the running mission's

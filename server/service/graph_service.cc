@@ -18,9 +18,7 @@ constexpr char kSimEncoderDescription[] =
     "simulated concept encoder (stand-in for CLIP, docs/architecture.md)";
 constexpr char kClipEncoderDescription[] = "CLIP (openai/CLIP weights, C++ forward pass on Eigen)";
 constexpr char kMapName[] = "map";
-// Clusters whose best member scores below this are no candidate: with an unknown word every
-// node's p(object) is near 0 and the top k are only the least bad matches.
-constexpr double kMinCandidateProbability = 0.5;
+constexpr double kMinCandidateProbability = 0.5;  // See service_query_options().
 
 // The site of a world folder: its name, as `vlpg-nav explore` names it.
 std::string site_name(const std::filesystem::path& world_dir) {
@@ -43,6 +41,17 @@ std::shared_ptr<const Encoder> make_encoder(const ServeOptions& options, const W
 
 }  // namespace
 
+ViewpointQueryOptions service_query_options(int top_k, double fov_range_m, double cluster_eps,
+                                            int min_samples) {
+  ViewpointQueryOptions q;
+  q.top_k = top_k;
+  q.fov.max_range_m = fov_range_m;
+  q.dbscan = {cluster_eps, min_samples};
+  q.min_probability = kMinCandidateProbability;
+  q.validate();
+  return q;
+}
+
 GraphService::GraphService(const ServeOptions& options, std::shared_ptr<http::StreamHub> hub)
     : hub_(std::move(hub)),
       world_(load_world(options.world)),
@@ -50,13 +59,9 @@ GraphService::GraphService(const ServeOptions& options, std::shared_ptr<http::St
       embeds_images_(options.encoder == "clip"),
       encoder_id_(encoder_->id()),
       other_prompt_(encoder_->encode_text(other_prompt())),
-      site_name_(site_name(options.world)) {
-  query_options_.top_k = options.top_k;
-  query_options_.fov.max_range_m = options.fov_range_m;
-  query_options_.dbscan = {options.cluster_eps, options.min_samples};
-  query_options_.min_probability = kMinCandidateProbability;
-  query_options_.validate();
-}
+      query_options_(service_query_options(options.top_k, options.fov_range_m, options.cluster_eps,
+                                           options.min_samples)),
+      site_name_(site_name(options.world)) {}
 
 std::unique_ptr<GraphService> GraphService::open(const ServeOptions& options,
                                                  std::shared_ptr<http::StreamHub> hub,

@@ -39,6 +39,13 @@ struct GraphSummary {
   double novelty_eps = 0.0;
 };
 
+// The query settings of the service and the CLI for top 'top_k', camera range 'fov_range_m'
+// and DBSCAN ('cluster_eps', 'min_samples'), with candidates below p(object) 0.5 left out:
+// with a word the encoder does not know every node's p(object) is near 0 and the top k are
+// only the least bad matches ("not found in the graph"). Throws std::invalid_argument.
+ViewpointQueryOptions service_query_options(int top_k, double fov_range_m, double cluster_eps,
+                                            int min_samples);
+
 // The store holds the site's graph under another encoder than the service's (exit code 2).
 class EncoderMismatch : public std::runtime_error {
  public:

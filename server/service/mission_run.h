@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
 #include "core/nav/mission_controller.h"
@@ -19,11 +20,13 @@ struct MissionRunContext {
   robot::RobotDriver* driver = nullptr;
   const GroundTruthScorer* truth = nullptr;  // Null: no ground truth (results carry no SAE).
   int image_width = 640;                     // Of the robot's camera, for pixel errors, px.
+  int jpeg_quality = 70;                     // Of the frame saved with the end event, 1..100.
 };
 
 // The mission the worker runs: its controller on the driver's robot and the controller's
 // callback, which records each event with the state it moves the mission to (executing at the
-// query phase, the end with its result, scored against the truth where there is one).
+// query phase, the end with its result, scored against the truth where there is one, and the
+// camera frame it ended on, boxed, in the end event's "frame").
 class MissionRun {
  public:
   // Throws std::invalid_argument for bad 'options' (as MissionController).
@@ -41,7 +44,9 @@ class MissionRun {
 
  private:
   void on_event(const MissionEvent& event);
-  nlohmann::json result_json(const MissionResult& result) const;
+  nlohmann::json result_json(const MissionResult& result, bool has_frame) const;
+  // The frame the mission ends on as base64 JPEG, boxed; nullopt when the robot sent none.
+  std::optional<std::string> final_frame(const MissionResult& result) const;
 
   std::int64_t id_;
   std::string object_;

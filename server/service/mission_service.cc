@@ -8,6 +8,7 @@
 #include "core/options/option_checks.h"
 #include "core/perception/keyphrase.h"
 #include "server/api/mission_json.h"
+#include "server/http/base64.h"
 
 namespace vlpg::server {
 namespace {
@@ -116,6 +117,13 @@ std::optional<std::string> MissionService::probability_map(std::int64_t id) {
   return map;
 }
 
+std::optional<std::string> MissionService::final_frame(std::int64_t id) {
+  std::optional<std::string> jpeg;
+  recorder_.read([&](MissionStore& store) { jpeg = store.final_frame_jpeg(id); });
+  if (!jpeg) return std::nullopt;
+  return http::base64_decode(*jpeg);
+}
+
 std::map<MissionState, int> MissionService::state_counts() {
   std::map<MissionState, int> counts;
   for (const MissionState state : kMissionStates) counts[state] = 0;
@@ -177,7 +185,7 @@ void MissionService::run() {
 
 void MissionService::start_next(std::int64_t id, const std::string& object) {
   const MissionRunContext context{&recorder_, driver_.get(), truth_.get(),
-                                  options_.robot.camera.image_width};
+                                  options_.robot.camera.image_width, options_.jpeg_quality};
   active_ = std::make_unique<MissionRun>(id, object, options_.mission, context);
   log_.info("mission started", {{"mission_id", id}, {"object", object}});
   if (const auto reason = driver_->unavailable_reason()) {

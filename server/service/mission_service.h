@@ -82,6 +82,8 @@ class MissionService {
                                             int limit);
   // The JSON text of the newest probability map of mission 'id', if it has one.
   std::optional<std::string> probability_map(std::int64_t id);
+  // The JPEG bytes of the camera frame mission 'id' ended on, if it has ended and has one.
+  std::optional<std::string> final_frame(std::int64_t id);
   // Missions per state in the store, every state listed (for /metrics), and the queue length.
   std::map<MissionState, int> state_counts();
   std::size_t queued() const;

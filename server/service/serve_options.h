@@ -10,7 +10,12 @@
 #include <string>
 #include <vector>
 
+#include "server/service/install_paths.h"
+
 namespace vlpg::server {
+
+// The SQLite file every command uses without --db (serve, demo, explore, survey, query).
+inline constexpr char kDefaultDbFile[] = "vlpg.sqlite";
 
 // A `vlpg-nav serve` configuration that cannot be used (exit code 2); the message names the
 // source (flag, variable or file) and the key.
@@ -22,11 +27,13 @@ class ServeConfigError : public std::runtime_error {
 // Every setting of `vlpg-nav serve`. The defaults here are the built-in layer; a config file,
 // the environment and the flags override them in that order (README "Service configuration").
 struct ServeOptions {
-  std::string bind = "127.0.0.1";            // Listening address; non-loopback requires 'token'.
-  int port = 8080;                           // TCP port, 0..65535; 0 picks a free one (logged).
-  std::filesystem::path db = "vlpg.sqlite";  // SQLite file of the graph.
-  std::filesystem::path world = "server/worlds/two_bedroom_house";  // Simulated world folder.
-  std::filesystem::path web_root = "web";                           // Static files served at "/".
+  std::string bind = "127.0.0.1";             // Listening address; non-loopback requires 'token'.
+  int port = 8080;                            // TCP port, 0..65535; 0 picks a free one (logged).
+  std::filesystem::path db = kDefaultDbFile;  // SQLite file of the graph.
+  // Simulated world folder and the static files served at "/": by default those that ship with
+  // the executable (install_paths.h), so it serves from any working folder.
+  std::filesystem::path world = default_world_dir();
+  std::filesystem::path web_root = default_web_root();
   std::string token;  // Bearer token for mutating endpoints; empty = none (loopback only).
   // Host names requests may carry in Host besides localhost and the loopback and bound
   // addresses (e.g. "robot.local"); others get 403 (DNS rebinding). Empty: those only.

@@ -8,6 +8,7 @@
 #include "tests/api/api_client.h"
 #include "tests/api/api_test_util.h"
 #include "tests/api/server_process.h"
+#include "tests/cli/cli_run.h"
 
 namespace vlpg::testing {
 namespace {
@@ -76,12 +77,26 @@ TEST_F(GraphApiTest, ViewpointsForAnUnknownWordFindNothing) {
   const json v = client().post("/api/v1/viewpoints", json{{"object", "zorblax"}}).json();
   EXPECT_TRUE(v["clusters"].empty()) << v.dump();
   EXPECT_LT(v["max_probability"].get<double>(), 0.1);
+  EXPECT_FALSE(v["found"].get<bool>());
+  EXPECT_EQ(v["message"], "\"zorblax\" not found in the graph");
   // With the filter off the least bad matches still come back, flagged by their probability.
   const json all =
       client()
           .post("/api/v1/viewpoints", json{{"object", "zorblax"}, {"min_probability", 0}})
           .json();
   EXPECT_EQ(all["top_k_size"], 20);
+}
+
+// `vlpg-nav query --json` prints, per object, exactly what POST /api/v1/viewpoints answers.
+TEST_F(GraphApiTest, TheCliAnswersAsTheRestApiDoes) {
+  const std::string house = std::string(VLPG_SOURCE_DIR) + "/server/worlds/two_bedroom_house";
+  const CliRun cli = run_cli("query --world " + house + " --db " + db().string() +
+                             " --object stove --object zorblax --json");
+  EXPECT_EQ(cli.exit_code, 1) << "zorblax is not found";
+  const json printed = json::parse(cli.out);
+  ASSERT_EQ(printed.size(), 2u);
+  EXPECT_EQ(printed[0], client().post("/api/v1/viewpoints", json{{"object", "stove"}}).json());
+  EXPECT_EQ(printed[1], client().post("/api/v1/viewpoints", json{{"object", "zorblax"}}).json());
 }
 
 TEST_F(GraphApiTest, ViewpointQueriesAreFast) {

@@ -44,6 +44,19 @@ TEST_F(MissionApiTest, ViewTheStoveSucceedsAndIsCentred) {
   EXPECT_GT(result["sae"].get<double>(), 0.9);
   EXPECT_LT(result["pixel_error_px"].get<double>(), 40.0);
   EXPECT_FALSE(result["viewpoints"].empty());
+  // What was seen, with the frame it ended on (boxed) saved with the mission and served.
+  EXPECT_EQ(result["seen"]["object"], "stove");
+  EXPECT_TRUE(result["seen"]["detected"].get<bool>());
+  EXPECT_TRUE(result["seen"]["in_view"].get<bool>());
+  EXPECT_EQ(result["seen"]["detection"]["label"], "stove");
+  EXPECT_EQ(result["summary"], "the stove is in view");
+  const std::string frame_path = "/api/v1/missions/" + a["id"].dump() + "/frame.jpg";
+  EXPECT_EQ(result["seen"]["frame"], frame_path);
+  const ApiResponse frame = client.get(frame_path);
+  ASSERT_EQ(frame.status, 200u);
+  EXPECT_EQ(frame.headers.at("content-type"), "image/jpeg");
+  ASSERT_GT(frame.body.size(), 1000u);
+  EXPECT_EQ(frame.body.substr(0, 2), "\xFF\xD8");
 
   // The stream carried pose and the mission's events, seq increasing, ending in "succeeded".
   bool saw_pose = false;
@@ -127,7 +140,14 @@ TEST_F(MissionApiTest, BadInputsGetClearErrorsAndChangeNothing) {
       client.post("/api/v1/missions", json{{"text", "view the spaceship"}}).json()["id"].get<int>();
   const json m = wait_for_mission(client, id, "aborted");
   EXPECT_EQ(m["state"], "aborted");
-  EXPECT_NE(m["reason"].get<std::string>().find("spaceship"), std::string::npos);
+  EXPECT_EQ(m["reason"], "\"spaceship\" not found in the graph");
+  // Nothing was viewed: no angle and no SAE to show (they were 180 deg and 0).
+  EXPECT_TRUE(m["result"]["angular_error_deg"].is_null()) << m.dump(2);
+  EXPECT_TRUE(m["result"]["sae"].is_null());
+  EXPECT_FALSE(m["result"]["in_view"].get<bool>());
+  EXPECT_FALSE(m["result"]["seen"]["detected"].get<bool>());
+  EXPECT_EQ(m["result"]["summary"], "\"spaceship\" not found in the graph");
+  expect_error(client.get("/api/v1/missions/999/frame.jpg"), 404, "not_found", "id");
 }
 
 TEST_F(MissionApiTest, HistorySurvivesARestartAndShutdownAbortsMissionsInFlight) {

@@ -47,13 +47,13 @@ TEST_F(CliTest, BuildsPersistsAndAnswersQueriesFromTheFile) {
   const nlohmann::json& bed = results[0];
   EXPECT_EQ(bed["object"], "bed");
   ASSERT_FALSE(bed["clusters"].empty());
-  const nlohmann::json& best = bed["clusters"][0]["best_viewpoint"];
+  const nlohmann::json& best = bed["clusters"][0]["best_node"];
   const double dx = best["pose"]["x"].get<double>() + 6.17;
   const double dy = best["pose"]["y"].get<double>() - 2.03;
   EXPECT_LT(std::hypot(dx, dy), 4.0) << best.dump();
   EXPECT_GT(best["probability"].get<double>(), 0.5);
   // "fridge" is an alias of the refrigerator at (8.70, -1.03).
-  const nlohmann::json& fridge = results[1]["clusters"][0]["best_viewpoint"]["pose"];
+  const nlohmann::json& fridge = results[1]["clusters"][0]["best_viewpoint"];
   EXPECT_LT(std::hypot(fridge["x"].get<double>() - 8.70, fridge["y"].get<double>() + 1.03), 4.0);
 }
 
@@ -69,17 +69,52 @@ TEST_F(CliTest, DemoBuildsOnFirstRunAndReusesTheGraphAfterwards) {
   EXPECT_NE(second.out.find("\"stove\""), std::string::npos);
 }
 
-TEST_F(CliTest, DemoDefaultsToTheShippedHouseAndFindsTheStove) {
+TEST_F(CliTest, QueryRefusesAMissingFileAndFailsOnAWordNotInTheGraph) {
   const std::string house = std::string(VLPG_SOURCE_DIR) + "/server/worlds/two_bedroom_house";
-  const CliRun r = run_cli("query --world " + house + " --db " + db() + " --object stove --json");
-  // A fresh file: 'query' builds nothing, so there is nothing to find yet.
-  ASSERT_EQ(r.exit_code, 0) << r.out;
-  EXPECT_TRUE(nlohmann::json::parse(r.out)[0]["clusters"].empty());
-  ASSERT_EQ(run_cli("explore --world " + house + " --db " + db()).exit_code, 0);
+  const CliRun missing =
+      run_cli("query --world " + house + " --db " + db() + " --object stove", true);
+  EXPECT_EQ(missing.exit_code, 1) << missing.out;
+  EXPECT_NE(missing.out.find("no such graph file"), std::string::npos) << missing.out;
+  EXPECT_FALSE(std::filesystem::exists(db())) << "a query created the file";
+
+  const CliRun explored = run_cli("explore --world " + house + " --db " + db(), true);
+  ASSERT_EQ(explored.exit_code, 0) << explored.out;
+  const CliRun cooktop =
+      run_cli("query --world " + house + " --db " + db() + " --object cooktop --json", true);
+  ASSERT_EQ(cooktop.exit_code, 0) << cooktop.out;
+  // A read-only query opens no writer and says "opened" once.
+  const std::size_t opened = cooktop.out.find("vlpg db: opened");
+  ASSERT_NE(opened, std::string::npos) << cooktop.out;
+  EXPECT_NE(cooktop.out.find("read-only", opened), std::string::npos) << cooktop.out;
+  EXPECT_EQ(cooktop.out.find("vlpg db: opened", opened + 1), std::string::npos) << cooktop.out;
   const nlohmann::json found = nlohmann::json::parse(
       run_cli("query --world " + house + " --db " + db() + " --object cooktop --json").out);
   ASSERT_FALSE(found[0]["clusters"].empty());
-  EXPECT_GT(found[0]["clusters"][0]["best_viewpoint"]["probability"].get<double>(), 0.9);
+  EXPECT_TRUE(found[0]["found"].get<bool>());
+  EXPECT_GT(found[0]["clusters"][0]["best_node"]["probability"].get<double>(), 0.9);
+
+  // A word the simulated encoder does not know: said plainly, exit code 1.
+  const CliRun flurbo = run_cli("query --world " + house + " --db " + db() + " --object flurbo");
+  EXPECT_EQ(flurbo.exit_code, 1) << flurbo.out;
+  EXPECT_EQ(flurbo.out.rfind("\"flurbo\" not found in the graph", 0), 0u) << flurbo.out;
+  const nlohmann::json none = nlohmann::json::parse(
+      run_cli("query --world " + house + " --db " + db() + " --object flurbo --json").out);
+  EXPECT_FALSE(none[0]["found"].get<bool>());
+  EXPECT_TRUE(none[0]["clusters"].empty());
+  EXPECT_EQ(none[0]["message"], "\"flurbo\" not found in the graph");
+}
+
+TEST_F(CliTest, RunsFromAnyFolderWithTheShippedWorld) {
+  // No --world: the default world is found beside the executable, not in the working folder.
+  const CliRun r = run_cli("survey --db here.sqlite --spacing 1.5", true, dir_.string());
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_TRUE(std::filesystem::exists(dir_ / "here.sqlite"));
+  const CliRun q = run_cli("query --db here.sqlite --object stove", true, dir_.string());
+  EXPECT_EQ(q.exit_code, 0) << q.out;
+  EXPECT_NE(q.out.find("\"stove\": "), std::string::npos) << q.out;
+  // One default file for every command: serve's.
+  const CliRun d = run_cli("query --object stove", true, dir_.string());
+  EXPECT_NE(d.out.find("vlpg.sqlite: no such graph file"), std::string::npos) << d.out;
 }
 
 TEST_F(CliTest, WorldGenerateReproducesTheShippedHouse) {
@@ -113,6 +148,9 @@ TEST_F(CliTest, BadUsageIsExitCodeTwoWithTheFlagNamed) {
   r = run_cli("demo --bogus 1", true);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.out.find("--bogus"), std::string::npos) << r.out;
+  r = run_cli("query --object bed --jsn", true);  // Mistyped as the last flag: no "missing value".
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.out.find("unknown flag --jsn"), std::string::npos) << r.out;
   EXPECT_FALSE(std::filesystem::exists(db())) << "a refused command wrote nothing";
 }
 
@@ -122,11 +160,22 @@ TEST_F(CliTest, AMissingWorldIsAClearFailure) {
   EXPECT_NE(r.out.find("map.yaml"), std::string::npos) << r.out;
 }
 
-TEST_F(CliTest, HelpAndVersion) {
+TEST_F(CliTest, HelpAndBareListEveryCommandUnderCommands) {
   EXPECT_EQ(run_cli("--version").exit_code, 0);
   const CliRun help = run_cli("--help");
   EXPECT_EQ(help.exit_code, 0);
-  EXPECT_NE(help.out.find("vlpg-nav demo"), std::string::npos);
+  const CliRun bare = run_cli("", true);
+  EXPECT_EQ(bare.exit_code, 2);
+  for (const CliRun* r : {&help, &bare}) {
+    const std::size_t commands = r->out.find("Commands:");
+    const std::size_t flags = r->out.find("Flags");
+    ASSERT_NE(commands, std::string::npos) << r->out;
+    for (const char* command :
+         {"serve", "demo", "explore", "survey", "query", "eval", "sim-robot", "world generate"}) {
+      const std::size_t at = r->out.find(std::string("vlpg-nav ") + command, commands);
+      EXPECT_LT(at, flags) << command << " is not listed under Commands:\n" << r->out;
+    }
+  }
 }
 
 }  // namespace

@@ -120,6 +120,18 @@ TEST_F(MissionStoreTest, LatestProbabilityMapIsTheNewestEventsMap) {
   EXPECT_EQ(missions_.latest_probability_map(id), R"({"width":4})");
 }
 
+TEST_F(MissionStoreTest, FinalFrameIsTheEndEventsFrame) {
+  const std::int64_t id = missions_.create(site_, "t", "stove", 0, "{}");
+  missions_.append_event(id, 1, MissionEventKind::kDetected, R"({"frame":{"jpeg":"early"}})");
+  EXPECT_FALSE(missions_.final_frame_jpeg(id).has_value()) << "only the end event's frame counts";
+  missions_.append_event(id, 2, MissionEventKind::kSucceeded, R"({"frame":{"jpeg":"/9j/"}})",
+                         MissionState::kSucceeded);
+  EXPECT_EQ(missions_.final_frame_jpeg(id), "/9j/");
+  const std::int64_t none = missions_.create(site_, "t", "tv", 0, "{}");
+  missions_.append_event(none, 3, MissionEventKind::kAborted, "{}", MissionState::kAborted, "x");
+  EXPECT_FALSE(missions_.final_frame_jpeg(none).has_value());
+}
+
 TEST_F(MissionStoreTest, AbortUnfinishedEndsOnlyOpenMissionsAndSurvivesReopen) {
   const std::int64_t open = missions_.create(site_, "t", "stove", 0, "{}");
   const std::int64_t ended = missions_.create(site_, "t", "tv", 0, "{}");
