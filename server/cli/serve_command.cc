@@ -1,6 +1,8 @@
 #include "server/cli/serve_command.h"
 
 #include <algorithm>
+#include <chrono>
+#include <iostream>
 #include <memory>
 
 #include "core/map/map_io.h"
@@ -10,9 +12,11 @@
 #include "server/api/robot_routes.h"
 #include "server/api/serve_context.h"
 #include "server/cli/explore_command.h"
+#include "server/cli/startup_server.h"
 #include "server/cli/version.h"
 #include "server/foxglove/foxglove_endpoint.h"
 #include "server/http/http_server.h"
+#include "server/http/log_line_buffer.h"
 #include "server/http/static_files.h"
 #include "server/robot/remote_robot_driver.h"
 #include "server/robot/sim_robot_driver.h"
@@ -57,9 +61,12 @@ MissionService::Hooks mission_hooks(GraphService& graph, http::JsonLog& log) {
   // The simulator's views embed in the simulated encoder's space only; with CLIP the graph
   // grows from the nodes robots POST.
   if (!graph.embeds_images()) {
-    hooks.offer_node = [&graph, &log](const NodeInput& input) {
+    // Consecutive views of the one robot, linked by odometry edges as exploration links them.
+    auto previous = std::make_shared<std::optional<NodeId>>();
+    hooks.offer_node = [&graph, &log, previous](const NodeInput& input) {
       try {
-        graph.insert_node(input);
+        const InsertResult inserted = graph.insert_node(input, *previous);
+        if (inserted.inserted()) *previous = inserted.id;
       } catch (const std::exception& e) {  // A view is not worth a mission; log and go on.
         log.warn("a mission view was not added to the graph", {{"error", e.what()}});
       }
@@ -103,7 +110,54 @@ void register_mission_metrics(http::MetricsRegistry& metrics, MissionService& mi
                          [&missions] { return static_cast<double>(missions.queued()); });
 }
 
+// std::clog's lines (the explorer's store writes "vlpg db: opened ...") as JSON log lines while
+// this lives, so that the log stays one JSON object per line.
+class ClogToLog {
+ public:
+  explicit ClogToLog(http::JsonLog& log)
+      : lines_(log, "library", std::chrono::milliseconds(0)), previous_(std::clog.rdbuf(&lines_)) {}
+  ~ClogToLog() { std::clog.rdbuf(previous_); }
+  ClogToLog(const ClogToLog&) = delete;
+  ClogToLog& operator=(const ClogToLog&) = delete;
+
+ private:
+  http::LogLineBuffer lines_;
+  std::streambuf* previous_;
+};
+
+// The graph of 'options', explored first on a first start; null (logged) when the world, the
+// weights or the store's encoder make it unusable (exit code 2).
+std::unique_ptr<GraphService> open_graph(const ServeOptions& options,
+                                         const std::shared_ptr<http::StreamHub>& hub,
+                                         http::JsonLog& log, StartupServer& startup) {
+  try {
+    return GraphService::open(options, hub, log, [&startup] { startup.set_status("exploring"); });
+  } catch (const WorldFileError& e) {
+    log.error("cannot load the world", {{"error", e.what()}});
+  } catch (const MapIoError& e) {
+    log.error("cannot load the world's map", {{"error", e.what()}});
+  } catch (const EncoderMismatch& e) {
+    log.error("the graph was built with another encoder", {{"error", e.what()}});
+  } catch (const SafetensorsError& e) {
+    log.error("cannot load the CLIP weights", {{"error", e.what()}});
+  } catch (const ClipConfigError& e) {
+    log.error("the CLIP weights do not make a CLIP model", {{"error", e.what()}});
+  } catch (const ClipTokenizerError& e) {
+    log.error("cannot load the CLIP vocabulary", {{"error", e.what()}});
+  }
+  return nullptr;
+}
+
+// The address to open: the bound one, or localhost for a wildcard bind.
+std::string dashboard_url(const ServeOptions& options, unsigned short port) {
+  std::string host = options.bind == "0.0.0.0" || options.bind == "::" ? "127.0.0.1" : options.bind;
+  if (host.find(':') != std::string::npos) host = "[" + host + "]";
+  return "http://" + host + ":" + std::to_string(port) + "/" +
+         (options.token.empty() ? "" : "#token=<your VLPG_TOKEN>");
+}
+
 int serve(const ServeOptions& options, http::JsonLog& log) {
+  const ClogToLog clog_lines(log);
   log.info("starting", {{"version", version()},
                         {"sqlite", Database::sqlite_version()},
                         {"db", options.db.string()},
@@ -112,29 +166,19 @@ int serve(const ServeOptions& options, http::JsonLog& log) {
                         {"auth", options.token.empty() ? "none" : "bearer"},
                         {"robot", options.robot},
                         {"encoder", options.encoder}});
+  // Bind first: a busy port fails now, not after a first-start exploration; meanwhile
+  // /healthz answers 503 "exploring". The service's server takes the port over below.
+  http::HttpServerOptions http_options = server_options(options);
+  StartupServer startup(http_options);
+  http_options.port = startup.port();
+  log.info("bound; opening the graph before serving", {{"port", startup.port()}});
   auto hub =
       std::make_shared<http::StreamHub>(http::StreamHubOptions{options.ws_event_queue_limit});
-  std::unique_ptr<GraphService> graph;
-  try {
-    graph = GraphService::open(options, hub, log);
-  } catch (const WorldFileError& e) {
-    log.error("cannot load the world", {{"error", e.what()}});
-    return 2;
-  } catch (const MapIoError& e) {
-    log.error("cannot load the world's map", {{"error", e.what()}});
-    return 2;
-  } catch (const EncoderMismatch& e) {
-    log.error("the graph was built with another encoder", {{"error", e.what()}});
-    return 2;
-  } catch (const SafetensorsError& e) {
-    log.error("cannot load the CLIP weights", {{"error", e.what()}});
-    return 2;
-  } catch (const ClipConfigError& e) {
-    log.error("the CLIP weights do not make a CLIP model", {{"error", e.what()}});
-    return 2;
-  } catch (const ClipTokenizerError& e) {
-    log.error("cannot load the CLIP vocabulary", {{"error", e.what()}});
-    return 2;
+  const std::unique_ptr<GraphService> graph = open_graph(options, hub, log, startup);
+  if (!graph) return 2;
+  if (startup.stop()) {  // SIGINT or SIGTERM while the graph was being built.
+    log.info("stopped", {{"checkpointed", graph->checkpoint()}, {"nodes", graph->size()}});
+    return 0;
   }
   const GraphSummary summary = graph->summary();
   log.info("graph loaded", {{"site", summary.site},
@@ -165,7 +209,7 @@ int serve(const ServeOptions& options, http::JsonLog& log) {
     missions.shutdown("service shutting down (" + std::string(reason) + ")");
   });
 
-  http::HttpServer server(server_options(options), router, metrics, hub, log);
+  http::HttpServer server(http_options, router, metrics, hub, log);
   foxglove::add_foxglove_endpoint(server, foxglove, options);
   if (link) {
     http::WsConnectionOptions robot_options = robot::robot_connection_options();
@@ -177,6 +221,7 @@ int serve(const ServeOptions& options, http::JsonLog& log) {
   const unsigned short port = server.listen();
   log.info("listening",
            {{"bind", options.bind}, {"port", port}, {"io_threads", options.io_threads}});
+  log.info("open the dashboard", {{"url", dashboard_url(options, port)}});
   server.run([&context](std::string_view reason) {
     for (const auto& hook : context.shutdown_hooks) hook(reason);
   });

@@ -19,10 +19,6 @@ class JsonLog {
   void warn(std::string_view msg, const nlohmann::json& fields = nlohmann::json::object());
   void error(std::string_view msg, const nlohmann::json& fields = nlohmann::json::object());
 
-  // The stream for free-form progress text (the explorer's '\r' lines), under the same lock
-  // discipline as the structured lines: only use it before the server threads start.
-  std::ostream& raw() { return out_; }
-
  private:
   void write(std::string_view level, std::string_view msg, const nlohmann::json& fields);
 

@@ -9,6 +9,7 @@
 #include "core/perception/query_prompt.h"
 #include "server/api/pose_json.h"
 #include "server/cli/explore_command.h"
+#include "server/http/log_line_buffer.h"
 #include "server/world/world_json.h"
 
 namespace vlpg::server {
@@ -65,7 +66,8 @@ GraphService::GraphService(const ServeOptions& options, std::shared_ptr<http::St
 
 std::unique_ptr<GraphService> GraphService::open(const ServeOptions& options,
                                                  std::shared_ptr<http::StreamHub> hub,
-                                                 http::JsonLog& log) {
+                                                 http::JsonLog& log,
+                                                 const std::function<void()>& on_explore) {
   std::unique_ptr<GraphService> s(new GraphService(options, std::move(hub)));
   const auto open_store = [&] {
     GraphStoreOptions store_options;
@@ -83,11 +85,14 @@ std::unique_ptr<GraphService> GraphService::open(const ServeOptions& options,
   if (s->store().node_count(s->graph_id_) == 0 && options.explore_on_empty && !s->embeds_images_) {
     log.info("graph is empty; exploring the world to build it",
              {{"world", options.world.string()}, {"db", options.db.string()}});
+    if (on_explore) on_explore();
+    http::LogLineBuffer progress_lines(log, "exploring");
+    std::ostream progress(&progress_lines);
     s->file_.reset();  // The explorer opens the file's single writer itself.
     ExploreCommandOptions explore;
     explore.novelty_eps = options.novelty_eps;
     explore.exploration.max_sim_time_s = options.explore_max_sim_time_s;
-    const ExploreReport report = explore_into_store(options.world, options.db, explore, log.raw());
+    const ExploreReport report = explore_into_store(options.world, options.db, explore, progress);
     log.info("exploration done", {{"nodes", report.graph_nodes},
                                   {"explored_m2", report.exploration.explored_m2},
                                   {"wall_s", report.exploration.wall_s}});
@@ -190,7 +195,8 @@ void GraphService::publish(const nlohmann::json& change) {
   hub_->publish(http::StreamTopic::kGraph, revision, change);
 }
 
-InsertResult GraphService::insert_node(const NodeInput& input) {
+InsertResult GraphService::insert_node(const NodeInput& input,
+                                       std::optional<NodeId> odometry_from) {
   const std::lock_guard write(store_mutex_);
   InsertResult result;
   {
@@ -209,6 +215,12 @@ InsertResult GraphService::insert_node(const NodeInput& input) {
   }
   next_id_ = id + 1;
   result.id = id;
+  if (const std::optional<Node> from = odometry_from ? live_node(*odometry_from) : std::nullopt) {
+    const Edge edge{from->id, id, from->pose.inverse().compose(input.pose)};
+    store().insert_edge(graph_id_, edge);
+    const std::unique_lock lock(graph_mutex_);
+    graph_->add_edge(edge);
+  }
   publish(
       {{"op", "insert"}, {"id", id}, {"pose", pose_json(input.pose)}, {"stamp", input.stamp_s}});
   return result;

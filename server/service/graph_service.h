@@ -60,11 +60,12 @@ class EncoderMismatch : public std::runtime_error {
 class GraphService {
  public:
   // Opens the world, the encoder and the store of 'options'; explores the world into the
-  // store first when its graph is empty and options.explore_on_empty (progress to 'log').
-  // Throws on an unusable world or store.
+  // store first when its graph is empty and options.explore_on_empty (progress to 'log' as
+  // JSON lines), calling 'on_explore' before it does. Throws on an unusable world or store.
   static std::unique_ptr<GraphService> open(const ServeOptions& options,
                                             std::shared_ptr<http::StreamHub> hub,
-                                            http::JsonLog& log);
+                                            http::JsonLog& log,
+                                            const std::function<void()>& on_explore = {});
 
   GraphSummary summary() const;
   std::size_t size() const { return size_.load(std::memory_order_relaxed); }
@@ -82,9 +83,12 @@ class GraphService {
   // A live node and its unit-norm embedding as held in memory; nullopt when unknown.
   std::optional<std::pair<Node, std::vector<float>>> node(NodeId id) const;
 
-  // Inserts 'input' when paper eq. 2 (with the new-place rule) says it is novel. Throws
-  // GraphError for bad input (nothing changes), DbError when the write fails (nothing changes).
-  InsertResult insert_node(const NodeInput& input);
+  // Inserts 'input' when paper eq. 2 (with the new-place rule) says it is novel, with an
+  // odometry edge from live node 'odometry_from' when given (the robot's previous node, as
+  // exploration links them). Throws GraphError for bad input (nothing changes), DbError when
+  // the write fails (nothing changes, or the node without its edge when only that fails).
+  InsertResult insert_node(const NodeInput& input,
+                           std::optional<NodeId> odometry_from = std::nullopt);
   // All-or-nothing pose update. Throws GraphError kUnknownNode / kNonFinitePose /
   // kDuplicateNode (an id listed twice) before writing, DbError when the write fails.
   void update_poses(std::span<const std::pair<NodeId, Pose2>> poses);

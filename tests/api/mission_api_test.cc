@@ -29,6 +29,7 @@ TEST_F(MissionApiTest, ViewTheStoveSucceedsAndIsCentred) {
   ApiClient client(server.port());
   StreamClient stream(server.port());
   stream.subscribe({"events", "pose"});
+  const json graph_before = client.get("/api/v1/graph").json();
   const ApiResponse accepted = client.post("/api/v1/missions", json{{"text", "view the stove"}});
   ASSERT_EQ(accepted.status, 202u) << accepted.body;
   const json a = accepted.json();
@@ -44,6 +45,11 @@ TEST_F(MissionApiTest, ViewTheStoveSucceedsAndIsCentred) {
   EXPECT_GT(result["sae"].get<double>(), 0.9);
   EXPECT_LT(result["pixel_error_px"].get<double>(), 40.0);
   EXPECT_FALSE(result["viewpoints"].empty());
+  // The views the mission added are linked by odometry edges, one per node after the first.
+  const json graph_after = client.get("/api/v1/graph").json();
+  const int added = graph_after["nodes"].get<int>() - graph_before["nodes"].get<int>();
+  ASSERT_GT(added, 1) << graph_after.dump();
+  EXPECT_EQ(graph_after["edges"].get<int>() - graph_before["edges"].get<int>(), added - 1);
   // What was seen, with the frame it ended on (boxed) saved with the mission and served.
   EXPECT_EQ(result["seen"]["object"], "stove");
   EXPECT_TRUE(result["seen"]["detected"].get<bool>());

@@ -5,6 +5,8 @@
 
 #include <fstream>
 #include <regex>
+#include <sstream>
+#include <thread>
 
 #include "tests/api/api_client.h"
 #include "tests/api/server_process.h"
@@ -102,6 +104,57 @@ TEST_F(ServeBasicsTest, RefusesToBindBeyondLoopbackWithoutAToken) {
   ServerProcess refused({db(), {}, {"--bind", "0.0.0.0"}, {}}, ServerProcess::NoWait{});
   EXPECT_EQ(refused.wait_exit(), 2);
   EXPECT_NE(refused.log_text().find("needs a token"), std::string::npos) << refused.log_text();
+}
+
+// The first start of a fresh file: the port is bound before the exploration, so a busy port
+// fails at once (it took the whole exploration, 13.6 s, to say so).
+TEST_F(ServeBasicsTest, ABusyPortFailsAtOnceBeforeAnyExploration) {
+  ServerProcess holder({db(), {}, {}, {}});
+  const auto start = std::chrono::steady_clock::now();
+  ServerProcess refused(
+      {dir_.path() / "fresh.sqlite", {}, {"--port", std::to_string(holder.port())}, {}},
+      ServerProcess::NoWait{});
+  EXPECT_EQ(refused.wait_exit(), 1);
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(5));
+  const std::string log = refused.log_text();
+  EXPECT_NE(log.find("Address already in use"), std::string::npos) << log;
+  EXPECT_EQ(log.find("exploring"), std::string::npos) << log;
+}
+
+// While a first start explores, /healthz answers 503 "exploring" on the bound port; every log
+// line, the explorer's progress and the store's included, is one JSON object.
+TEST_F(ServeBasicsTest, HealthzSaysExploringUntilTheGraphIsBuilt) {
+  ServerProcess server({dir_.path() / "fresh.sqlite", {}, {"--explore-max-sim-time-s", "300"}, {}},
+                       ServerProcess::NoWait{});
+  int port = 0;
+  for (int i = 0; i < 500 && port == 0; ++i) {
+    const auto bound = server.log_lines("bound; opening the graph before serving");
+    if (!bound.empty()) port = bound[0]["port"].get<int>();
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  }
+  ASSERT_GT(port, 0) << server.log_text();
+  ApiClient client(static_cast<unsigned short>(port));
+  const ApiResponse exploring = client.get("/healthz");
+  EXPECT_EQ(exploring.status, 503u);
+  EXPECT_TRUE(exploring.json()["status"] == "exploring" || exploring.json()["status"] == "starting")
+      << exploring.body;
+  for (int i = 0; i < 1200 && server.log_lines("listening").empty(); ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  ASSERT_EQ(server.log_lines("listening").size(), 1u) << server.log_text();
+  EXPECT_EQ(server.log_lines("listening")[0]["port"], port);
+  EXPECT_EQ(client.get("/healthz").json()["status"], "ok");
+  EXPECT_FALSE(server.log_lines("exploring").empty());
+  const auto url = server.log_lines("open the dashboard");
+  ASSERT_EQ(url.size(), 1u);
+  EXPECT_EQ(url[0]["url"], "http://127.0.0.1:" + std::to_string(port) + "/");
+  EXPECT_EQ(server.terminate(), 0);
+  std::istringstream lines(server.log_text());
+  for (std::string line; std::getline(lines, line);) {
+    const auto j = nlohmann::json::parse(line, nullptr, false);
+    EXPECT_TRUE(!j.is_discarded() && j.is_object()) << "not a JSON line: " << line;
+  }
+  EXPECT_EQ(server.log_lines("library").size(), 1u) << "the store's one \"opened\" line";
 }
 
 TEST_F(ServeBasicsTest, BadConfigurationExitsTwoNamingTheSource) {
