@@ -18,15 +18,16 @@ COPY server/worlds /usr/share/vlpg-nav/worlds
 COPY web /usr/share/vlpg-nav/web
 USER vlpg
 WORKDIR /var/lib/vlpg
-# The graph, missions and events live in the SQLite file on this volume. The default world ships
-# in /usr/share/vlpg-nav/worlds; more can be mounted at /worlds (see compose.yaml).
+# The graph, missions and events live in the SQLite file on this volume. The default world and
+# the dashboard ship in /usr/share/vlpg-nav, where the binary also finds them without VLPG_*.
 VOLUME ["/var/lib/vlpg"]
 ENV VLPG_DB=/var/lib/vlpg/vlpg.sqlite \
     VLPG_WORLD=/usr/share/vlpg-nav/worlds/two_bedroom_house \
     VLPG_WEB_ROOT=/usr/share/vlpg-nav/web \
     VLPG_PORT=8080
 EXPOSE 8080
-# The first start explores the world to build the graph (~10-20 s) before it listens.
+# The first start binds the port, then explores the world to build the graph (~10-20 s);
+# meanwhile /healthz answers 503 "exploring", so the container turns healthy once it serves.
 HEALTHCHECK --interval=10s --timeout=3s --start-period=120s --retries=3 \
   CMD curl -fsS "http://127.0.0.1:${VLPG_PORT}/healthz" || exit 1
 ENTRYPOINT ["/usr/local/bin/vlpg-nav"]

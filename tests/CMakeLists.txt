@@ -48,8 +48,14 @@ endif()
 find_program(VLPG_DOCKER_COMPOSE docker-compose)
 if(VLPG_DOCKER_COMPOSE)
   add_test(NAME docker_compose_config
-           COMMAND ${VLPG_DOCKER_COMPOSE} -f ${PROJECT_SOURCE_DIR}/docker/compose.yaml config -q)
+           COMMAND ${CMAKE_COMMAND} -E env VLPG_TOKEN=lint
+                   ${VLPG_DOCKER_COMPOSE} -f ${PROJECT_SOURCE_DIR}/docker/compose.yaml config -q)
   set_tests_properties(docker_compose_config PROPERTIES LABELS lint)
+  # Without a token compose stops at once with the message (not a service in a restart loop).
+  add_test(NAME docker_compose_needs_a_token
+           COMMAND bash -c "env -u VLPG_TOKEN ${VLPG_DOCKER_COMPOSE} -f docker/compose.yaml config -q 2>&1 | grep -q 'set VLPG_TOKEN'"
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(docker_compose_needs_a_token PROPERTIES LABELS lint)
 endif()
 # `.ci/run` runs exactly the README's test command: its last line must stand as a line there.
 add_test(NAME ci_runs_the_readme_test_command
