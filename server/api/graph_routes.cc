@@ -4,10 +4,13 @@
 #include <utility>
 #include <vector>
 
+#include "core/geometry/angle.h"
+#include "core/geometry/camera_model.h"
 #include "core/perception/image_decode.h"
 #include "server/api/error_mapping.h"
 #include "server/api/pose_json.h"
 #include "server/api/serve_context.h"
+#include "server/api/world_labels_json.h"
 #include "server/http/api_error.h"
 #include "server/http/base64.h"
 #include "server/http/json_body.h"
@@ -43,9 +46,13 @@ double wall_clock_s() {
   return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
 }
 
-HttpResponse summary(GraphService& graph) {
+// 'labels': world_labels_json(); 'camera': {"hfov_deg", "range_m"} of the FOVs drawn.
+HttpResponse summary(GraphService& graph, const json& labels, const json& camera) {
   const GraphSummary s = graph.summary();
   return http::json_response(200, {{"site", s.site},
+                                   {"camera", camera},
+                                   {"objects", labels["objects"]},
+                                   {"rooms", labels["rooms"]},
                                    {"encoder_id", s.encoder_id},
                                    {"dim", s.dim},
                                    {"nodes", s.nodes},
@@ -173,9 +180,13 @@ HttpResponse remove_node(GraphService& graph, const RouteRequest& request, bool 
 
 void register_graph_routes(http::Router& router, ServeContext& context) {
   GraphService& g = context.graph;
+  const json labels = world_labels_json(g.world(), context.options.world);
+  // The FOV the dashboard draws: the robot camera's angle, the query's range.
+  const json camera = {{"hfov_deg", rad_to_deg(CameraOptions{}.hfov_rad)},
+                       {"range_m", context.options.fov_range_m}};
   using http::RouteAccess;
   router.add("GET", "/api/v1/graph", RouteAccess::kRead,
-             [&g](const RouteRequest&) { return summary(g); });
+             [&g, labels, camera](const RouteRequest&) { return summary(g, labels, camera); });
   router.add("GET", "/api/v1/graph/nodes", RouteAccess::kRead,
              [&g](const RouteRequest& r) { return list_nodes(g, r); });
   router.add("POST", "/api/v1/graph/nodes", RouteAccess::kMutating,

@@ -6,8 +6,9 @@
 // ../.. of this file), VLPG_CHROMIUM (default /usr/bin/chromium), VLPG_E2E_NODE_MODULES (where
 // `npm ci` put playwright-core; default ./node_modules), VLPG_E2E_ARTIFACTS (screenshots and
 // logs; default $TMPDIR/vlpg-e2e-artifacts), VLPG_E2E_SERVE_ARGS (extra serve flags, space separated),
-// default --sim-rate 5), VLPG_E2E_SCREENSHOT (when set: also write the finished-mission screenshot to this path, e.g.
-// web/screenshot.png for the README), VLPG_E2E_MISSION_TIMEOUT_S (default 240).
+// default --sim-rate 5), VLPG_E2E_SCREENSHOT (when set: serve explores the house itself on its first start
+// and the finished-mission screenshot is also written to this path, e.g. web/screenshot.png for the
+// README), VLPG_E2E_MISSION_TIMEOUT_S (default 240).
 
 import fs from 'node:fs';
 import os from 'node:os';
@@ -59,7 +60,9 @@ async function startMission(page, text) {
 async function run() {
   const db = path.join(tmp, 'graph.sqlite');
   const t0 = Date.now();
-  seedGraph(cli, paths.world, db, path.join(artifacts, 'survey.log'));
+  // The README's screenshot shows the graph `serve` explores on its first start; the checks
+  // (the moved teddy bear among them) use a lattice survey of the whole house.
+  if (!process.env.VLPG_E2E_SCREENSHOT) seedGraph(cli, paths.world, db, path.join(artifacts, 'survey.log'));
   // The graph knows the teddy bear on the bedroom dresser; it now sits on the kitchen counter.
   const world = worldWithObjectMoved(paths.world, tmp, 'teddy bear', {x: 11.2, y: 0.5, z_min: 0.9, z_max: 1.2});
   server = new ServerProcess({cli, world, webRoot: paths.webRoot, db, extraArgs: serveArgs,
@@ -123,6 +126,49 @@ async function run() {
     await page.waitForFunction((n) => document.querySelector('#map').dataset.nodes === String(n), graph.nodes,
                                {timeout: 10000});
   });
+  await checks.run('object and room labels, a scale bar, the node key; no heatmap key without a heatmap', async () => {
+    const graph = await (await fetch(`${base}/api/v1/graph`)).json();
+    checks.expect(graph.objects.length > 20 && graph.rooms.length >= 5,
+                  `GET /api/v1/graph: ${graph.objects.length} objects, ${graph.rooms.length} rooms`);
+    checks.expect(graph.camera.hfov_deg === 90 && graph.camera.range_m === 4, `camera ${JSON.stringify(graph.camera)}`);
+    await page.waitForFunction((n) => document.querySelector('#map').dataset.labels === String(n),
+                               graph.objects.length + graph.rooms.length, {timeout: 5000});
+    checks.expect(Number(await page.getAttribute('#map', 'data-scale-bar')) > 0, 'no scale bar');
+    checks.expect(await page.isVisible('#node-key'), 'no key for the node colours');
+    checks.expect(!(await page.isVisible('#heat-key')), 'heatmap key shown without a heatmap');
+  });
+  await checks.run('the objects to ask for are listed by the query box and fill it', async () => {
+    await page.click('#askable summary');
+    const names = await page.$$eval('#askable-list button', (b) => b.map((x) => x.textContent));
+    checks.expect(names.includes('stove') && names.includes('sofa') && names.length > 15, `askable: ${names}`);
+    await page.click('#askable-list button:text-is("stove")');
+    checks.expect((await page.inputValue('#query')) === 'view the stove', `query reads ${await page.inputValue('#query')}`);
+    checks.expect(await page.$$eval('#askable-objects option', (o) => o.length) === names.length, 'datalist');
+    await page.click('#askable summary');
+    await page.fill('#query', '');
+  });
+  await checks.run('keyboard: arrows pan, + zooms, 0 fits, Enter opens the node popup, Escape closes it', async () => {
+    const view = async () => {
+      await page.waitForTimeout(120);
+      return (await page.getAttribute('#map', 'data-view')).split(',').map(Number);
+    };
+    await page.focus('#map');
+    const v0 = await view();
+    await page.keyboard.press('ArrowLeft');
+    const v1 = await view();
+    checks.expect(v1[0] < v0[0] && v1[1] === v0[1], `ArrowLeft: ${v0} -> ${v1}`);
+    await page.keyboard.press('+');
+    const v2 = await view();
+    checks.expect(v2[2] > v1[2], `+: scale ${v1[2]} -> ${v2[2]}`);
+    await page.keyboard.press('0');
+    const v3 = await view();
+    checks.expect(v3.every((v, i) => Math.abs(v - v0[i]) < 1e-9), `0: ${v0} vs ${v3}`);
+    await page.keyboard.press('Enter');
+    await page.waitForSelector('#node-popup:not([hidden])', {timeout: 3000});
+    checks.expect(/node \d+/.test(await page.textContent('#node-popup')), 'popup text');
+    await page.keyboard.press('Escape');
+    await page.waitForSelector('#node-popup[hidden]', {state: 'attached', timeout: 3000});
+  });
   await checks.run('wheel zooms, drag pans, "fit" restores the map view', async () => {
     const box = await page.locator('#map').boundingBox();
     const view = async () => {
@@ -170,6 +216,15 @@ async function run() {
     checks.expect(types.includes('accepted') && types.includes('succeeded'), `timeline: ${types.join(',')}`);
     const err = await page.textContent('#mission-result .r-angular-error');
     checks.expect(/^\d+(\.\d)?°$/.test(err), `angular error cell reads "${err}"`);
+    const answer = await page.textContent('#mission-result .r-answer');
+    checks.expect(answer === 'the stove is in view', `answer reads "${answer}"`);
+    // The camera keeps the frame the mission ended on (boxed by the service), not "no mission".
+    await page.waitForSelector('#camera[data-held]', {timeout: 10000});
+    await page.waitForTimeout(1000);  // Frames keep streaming without a mission.
+    const caption = await page.textContent('#camera-info');
+    checks.expect(/ended: the stove is in view/.test(caption), `camera caption after the end: "${caption}"`);
+    checks.expect((await page.$$eval('#timeline li[data-pending]', (l) => l.length)) === 0,
+                  '"detected" still waits for a frame after the end');
     succeededShot = await shot(page, '02-succeeded.png');
   });
   await checks.run('stream reconnects and resyncs the lost event by seq', async () => {
@@ -229,6 +284,7 @@ async function run() {
     await page.waitForSelector('#map[data-heat="1"]', {timeout: missionTimeoutMs});
     const state = await stateOf(page);
     checks.expect(state === 'executing', `heatmap only after the mission ended (${state})`);
+    checks.expect(await page.isVisible('#heat-key'), 'no heatmap key with the heatmap');
     await page.waitForSelector('#timeline li[data-type="replan"]', {timeout: 5000});
     const legend = await canvasStats(page, '#heat-legend');
     checks.expect(legend.colours >= 4, `legend: ${JSON.stringify(legend)}`);
@@ -282,6 +338,11 @@ async function run() {
     checks.expect(m.map >= 340, `map is ${m.map} px wide`);
     const s = await canvasStats(page, '#map');
     checks.expect(s.opaqueShare > 0.2, 'map empty after the resize');
+    // The mission's state and the camera are above the fold, the map below them.
+    const top = (sel) => page.evaluate((q) => document.querySelector(q).getBoundingClientRect().top, sel);
+    await page.evaluate(() => window.scrollTo(0, 0));
+    const [stateTop, cameraTop] = [await top('#mission-state'), await top('#camera')];
+    checks.expect(stateTop < 844 && cameraTop < 844, `below the fold: state at ${stateTop}, camera at ${cameraTop}`);
     await shot(page, '06-phone.png');
   });
 

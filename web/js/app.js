@@ -3,7 +3,7 @@
 import {allNodes, api} from './api.js';
 import {CameraView} from './camera.js';
 import {drawHeatLegend} from './colors.js';
-import {deg} from './geometry.js';
+import {deg, setCamera} from './geometry.js';
 import {MapView} from './map_view.js';
 import {ACTIVE_STATES} from './mission_states.js';
 import {Missions, eventFromRow} from './missions.js';
@@ -48,9 +48,12 @@ const missions = new Missions({
   list: $('past-missions'),
 }, {
   onCurrent(mission, changed) {
+    if (ACTIVE_STATES.has(mission.state)) camera.release(); else camera.hold(mission);
+    markPendingDetections();
     if (!changed) return;
     showNodePopup(null);
     mapView.set({path: null, goal: null, heat: null});
+    $('heat-key').hidden = true;
     query.run(mission.object);
   },
   onHistory(mission) {
@@ -60,12 +63,29 @@ const missions = new Missions({
     if (event.goal) mapView.set({goal: event.goal});
     if (event.path) mapView.set({path: event.path});
     if (event.probability_map) showHeat({...event.probability_map, mission_id: event.mission_id});
+    markPendingDetections();
   },
 });
+
+// "detected" waits in the timeline until the camera panel has drawn that mission's box: the
+// event is recorded at once, the frame with the box streams a moment later.
+const boxShown = new Set();
+function markPendingDetections() {
+  const cur = missions.current;
+  const pending = cur && ACTIVE_STATES.has(cur.state) && !boxShown.has(cur.id);
+  for (const li of $('timeline').querySelectorAll('li[data-type="detected"]')) {
+    if (pending) li.dataset.pending = '1'; else delete li.dataset.pending;
+  }
+}
+camera.onBox = () => {
+  if (missions.current) boxShown.add(missions.current.id);
+  markPendingDetections();
+};
 
 function showHeat(pm) {
   try {
     mapView.set({heat: probabilityLayer(pm)});
+    $('heat-key').hidden = false;
   } catch (e) {
     $('score-legend').textContent = `probability map unusable: ${e.message}`;
   }
@@ -83,11 +103,28 @@ async function loadProbabilityMap(id) {
   }
 }
 
+// The objects the world knows, near the query box: a datalist for typing, buttons to click.
+function showAskable(objects) {
+  const names = [...new Set(objects.map((o) => o.category))].sort();
+  $('askable-objects').replaceChildren(...names.map((n) => Object.assign(document.createElement('option'), {value: `view the ${n}`})));
+  $('askable-list').replaceChildren(...names.map((n) => {
+    const b = Object.assign(document.createElement('button'), {type: 'button', textContent: n});
+    b.addEventListener('click', () => {
+      $('query').value = `view the ${n}`;
+      $('query').focus();
+    });
+    return b;
+  }));
+  $('askable').dataset.count = String(names.length);
+}
+
 let graphTimer = null;
 async function loadGraph() {
   const [summary, nodes] = await Promise.all([api.graph(), allNodes()]);
   $('graph-summary').textContent = `${summary.site} · ${summary.nodes} nodes · ${summary.encoder_id}`;
-  mapView.set({nodes});
+  setCamera(summary.camera);
+  mapView.set({nodes, labels: {objects: summary.objects ?? [], rooms: summary.rooms ?? []}});
+  showAskable(summary.objects ?? []);
   query.rerun();
 }
 

@@ -1,5 +1,6 @@
 // The camera panel: the latest JPEG frame from the stream with the detection box, the image
-// centre and the horizontal error of the box centre from it.
+// centre and the horizontal error of the box centre from it; after a mission ends, the frame it
+// ended on (boxed by the service) until the next mission starts.
 
 export class CameraView {
   constructor(canvas, info) {
@@ -10,10 +11,41 @@ export class CameraView {
     this.pending = null;
     this.frames = 0;
     this.detections = 0;
+    this.held = null;  // The ended mission whose final frame is shown.
+    this.onBox = () => {};  // Called when a frame with a detection box is drawn.
+  }
+
+  // Shows the final frame of ended 'mission' (its result's seen.frame) and keeps it while no
+  // mission runs.
+  async hold(mission) {
+    const url = mission.result && mission.result.seen && mission.result.seen.frame;
+    if (!url || this.held === mission.id) return;
+    this.held = mission.id;
+    try {
+      const res = await fetch(url);
+      if (!res.ok) throw new Error(`HTTP ${res.status}`);
+      const bitmap = await createImageBitmap(await res.blob());
+      if (this.held !== mission.id) return;
+      this.canvas.width = bitmap.width;
+      this.canvas.height = bitmap.height;
+      this.ctx.drawImage(bitmap, 0, 0);
+      bitmap.close();
+      this.canvas.dataset.held = String(mission.id);
+      this.info.textContent = `mission #${mission.id} ended: ${mission.result.summary ?? mission.state}`;
+    } catch (e) {
+      this.info.textContent = `final frame unavailable: ${e.message}`;
+    }
+  }
+
+  release() {
+    this.held = null;
+    delete this.canvas.dataset.held;
   }
 
   // 'frame': {"stamp","width","height","jpeg","object","detection"|null,"pixel_error_px"|null}.
   show(frame) {
+    if (this.held !== null && !frame.object) return;  // Keep the final frame while idle.
+    if (frame.object) this.release();
     this.pending = frame;
     if (!this.busy) this.next();
   }
@@ -72,7 +104,10 @@ export class CameraView {
       ctx.stroke();
     }
     this.frames += 1;
-    if (d) this.detections += 1;
+    if (d) {
+      this.detections += 1;
+      this.onBox(frame);
+    }
     Object.assign(this.canvas.dataset, {frames: String(this.frames), detections: String(this.detections)});
     const err = frame.pixel_error_px;
     this.info.textContent = !frame.object ? 'no mission running'

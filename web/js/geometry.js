@@ -1,15 +1,35 @@
 // Plane geometry for the map layers, in metres and radians (map frame).
 
-export const FOV_DEG = 90;     // The camera's horizontal field of view.
-export const FOV_RANGE_M = 4;  // Its range, as in the service's default fov_range_m.
+// The camera the FOVs are drawn with: GET /api/v1/graph "camera" replaces these at start.
+export const camera = {hfovDeg: 90, rangeM: 4};
 
-// The FOV sector of 'pose' as a polygon (unclipped by walls).
-export function fovPolygon(pose, rangeM = FOV_RANGE_M, fovDeg = FOV_DEG, steps = 16) {
-  const half = (fovDeg * Math.PI) / 360;
+export function setCamera(c) {
+  if (c && Number.isFinite(c.hfov_deg) && Number.isFinite(c.range_m)) {
+    camera.hfovDeg = c.hfov_deg;
+    camera.rangeM = c.range_m;
+  }
+}
+
+const RAY_STEP_M = 0.05;
+
+// The FOV sector of 'pose' as a polygon, each ray cut at the first point where 'blocked(x, y)'
+// (a wall of the occupancy map) is true, as the camera's own raycast sees.
+export function fovPolygon(pose, blocked = null, steps = 32) {
+  const half = (camera.hfovDeg * Math.PI) / 360;
   const pts = [{x: pose.x, y: pose.y}];
   for (let i = 0; i <= steps; ++i) {
     const a = pose.theta - half + (2 * half * i) / steps;
-    pts.push({x: pose.x + rangeM * Math.cos(a), y: pose.y + rangeM * Math.sin(a)});
+    const [c, s] = [Math.cos(a), Math.sin(a)];
+    let r = camera.rangeM;
+    if (blocked) {
+      for (let d = RAY_STEP_M; d < camera.rangeM; d += RAY_STEP_M) {
+        if (blocked(pose.x + d * c, pose.y + d * s)) {
+          r = d;
+          break;
+        }
+      }
+    }
+    pts.push({x: pose.x + r * c, y: pose.y + r * s});
   }
   return pts;
 }

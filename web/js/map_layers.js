@@ -65,7 +65,7 @@ export function drawClusters(ctx, view, clusters) {
     ctx.setLineDash([]);
     ctx.stroke();
     if (i === 0 && c.best_viewpoint) {
-      polygon(ctx, view, fovPolygon(c.best_viewpoint));
+      polygon(ctx, view, fovPolygon(c.best_viewpoint, view.occupancy?.blocked));
       ctx.fillStyle = 'rgba(214, 39, 40, 0.08)';
       ctx.fill();
       ctx.setLineDash([6, 4]);
@@ -73,6 +73,52 @@ export function drawClusters(ctx, view, clusters) {
       ctx.setLineDash([]);
     }
   });
+}
+
+// Room names (large) and object categories (small) at their positions, from GET /api/v1/graph.
+export function drawLabels(ctx, view, labels) {
+  if (!labels) return;
+  ctx.save();
+  ctx.textAlign = 'center';
+  ctx.textBaseline = 'middle';
+  ctx.lineJoin = 'round';
+  const text = (t, x, y, font, color) => {
+    const [sx, sy] = view.worldToScreen(x, y);
+    ctx.font = font;
+    ctx.lineWidth = 3;
+    ctx.strokeStyle = 'rgba(255, 255, 255, 0.85)';
+    ctx.strokeText(t, sx, sy);
+    ctx.fillStyle = color;
+    ctx.fillText(t, sx, sy);
+  };
+  if (view.scale >= 25) {
+    for (const o of labels.objects) text(o.category, o.x, o.y, '11px system-ui, sans-serif', '#3a4049');
+  }
+  for (const r of labels.rooms) text(r.name, r.x, r.y, '600 14px system-ui, sans-serif', '#1f5fbf');
+  ctx.restore();
+}
+
+// A scale bar at the lower left: the longest of 0.5, 1, 2, 5 or 10 m that fits in 120 px.
+export function drawScaleBar(ctx, view) {
+  const metres = [10, 5, 2, 1, 0.5].find((m) => m * view.scale <= 120) ?? 0.5;
+  const px = metres * view.scale;
+  const x0 = 12;
+  const y0 = view.canvas.clientHeight - 14;
+  ctx.save();
+  ctx.strokeStyle = '#1d232b';
+  ctx.lineWidth = 2;
+  ctx.beginPath();
+  ctx.moveTo(x0, y0 - 5);
+  ctx.lineTo(x0, y0);
+  ctx.lineTo(x0 + px, y0);
+  ctx.lineTo(x0 + px, y0 - 5);
+  ctx.stroke();
+  ctx.fillStyle = '#1d232b';
+  ctx.font = '12px system-ui, sans-serif';
+  ctx.textBaseline = 'bottom';
+  ctx.fillText(`${metres} m`, x0 + 4, y0 - 3);
+  ctx.restore();
+  return metres;
 }
 
 export function drawPath(ctx, view, path) {
@@ -116,7 +162,7 @@ export function drawTrail(ctx, view, trail) {
 // The robot: FOV cone, a disc of its 0.2 m radius and a heading line.
 export function drawRobot(ctx, view, pose) {
   if (!pose) return;
-  polygon(ctx, view, fovPolygon(pose));
+  polygon(ctx, view, fovPolygon(pose, view.occupancy?.blocked));
   ctx.fillStyle = 'rgba(0, 150, 110, 0.14)';
   ctx.fill();
   ctx.strokeStyle = 'rgba(0, 120, 90, 0.8)';

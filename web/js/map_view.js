@@ -1,11 +1,16 @@
 // The map canvas: holds what is drawn, the view (centre and pixels per metre), and pan / zoom
-// with mouse drag and wheel or one- and two-finger touch. Click a node for its popup.
+// with mouse drag and wheel, one- and two-finger touch or the keyboard (arrows pan, + and -
+// zoom, 0 fits, Enter shows the popup of the node nearest the centre, Escape hides it). Click a
+// node for its popup.
 
-import {drawClusters, drawGoal, drawGrid, drawNodes, drawPath, drawRobot, drawTrail} from './map_layers.js';
+import {drawClusters, drawGoal, drawGrid, drawLabels, drawNodes, drawPath, drawRobot, drawScaleBar,
+  drawTrail} from './map_layers.js';
 
 const TRAIL_LENGTH = 600;  // Poses kept (60 s at 10 Hz).
 const CLICK_SLOP_PX = 5;
 const HIT_RADIUS_PX = 10;
+const KEY_PAN_PX = 60;
+const KEY_ZOOM = 1.25;
 
 export class MapView {
   constructor(canvas, onNodeClick) {
@@ -22,6 +27,7 @@ export class MapView {
     this.trail = [];
     this.path = null;
     this.goal = null;
+    this.labels = null;
     this.cx = 0;
     this.cy = 0;
     this.scale = 40;
@@ -109,12 +115,15 @@ export class MapView {
     drawGoal(ctx, this, this.goal);
     drawTrail(ctx, this, this.trail);
     drawRobot(ctx, this, this.pose);
+    drawLabels(ctx, this, this.labels);
+    const scaleM = drawScaleBar(ctx, this);
     // What was drawn, for the browser tests and for anyone inspecting the page.
     Object.assign(this.canvas.dataset, {
       nodes: String(this.nodes.length), scored: String(this.scores.size),
       clusters: String(this.clusters.length), heat: this.heat ? '1' : '0', pose: this.pose ? '1' : '0',
       trail: String(this.trail.length), path: String(this.path ? this.path.length : 0),
-      view: `${this.cx},${this.cy},${this.scale}`,
+      view: `${this.cx},${this.cy},${this.scale}`, scaleBar: String(scaleM),
+      labels: String(this.labels ? this.labels.objects.length + this.labels.rooms.length : 0),
     });
   }
 
@@ -156,8 +165,42 @@ export class MapView {
     return best;
   }
 
+  // The node nearest the view centre, for the keyboard's Enter.
+  nodeNearCentre() {
+    let best = null;
+    let bestD = Infinity;
+    for (const n of this.nodes) {
+      const d = Math.hypot(n.pose.x - this.cx, n.pose.y - this.cy);
+      if (d < bestD) [best, bestD] = [n, d];
+    }
+    return best;
+  }
+
+  onKey(e) {
+    const w = this.canvas.clientWidth;
+    const h = this.canvas.clientHeight;
+    const keys = {
+      ArrowLeft: () => this.panBy(KEY_PAN_PX, 0), ArrowRight: () => this.panBy(-KEY_PAN_PX, 0),
+      ArrowUp: () => this.panBy(0, KEY_PAN_PX), ArrowDown: () => this.panBy(0, -KEY_PAN_PX),
+      '+': () => this.zoomAt(w / 2, h / 2, KEY_ZOOM), '=': () => this.zoomAt(w / 2, h / 2, KEY_ZOOM),
+      '-': () => this.zoomAt(w / 2, h / 2, 1 / KEY_ZOOM), 0: () => this.fit(),
+      Escape: () => this.onNodeClick(null),
+      Enter: () => {
+        const n = this.nodeNearCentre();
+        if (!n) return;
+        const [sx, sy] = this.worldToScreen(n.pose.x, n.pose.y);
+        this.onNodeClick(n, sx, sy);
+      },
+    };
+    const action = keys[e.key];
+    if (!action) return;
+    e.preventDefault();
+    action();
+  }
+
   bindInput() {
     const c = this.canvas;
+    c.addEventListener('keydown', (e) => this.onKey(e));
     const local = (e) => {
       const r = c.getBoundingClientRect();
       return [e.clientX - r.left, e.clientY - r.top];

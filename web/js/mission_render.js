@@ -35,9 +35,11 @@ export function renderResult(dl, mission) {
     return;
   }
   const p = r.final_pose;
+  // Null where nothing was in view: an angle to an unseen object means nothing.
   const rows = [
-    ['angular error', fmt(r.angular_error_deg, 1, '°')],
-    ['SAE', fmt(r.sae, 3)],
+    ['answer', r.summary ?? mission.reason ?? ''],
+    ['angular error', r.angular_error_deg == null ? 'none (not in view)' : fmt(r.angular_error_deg, 1, '°')],
+    ['SAE', r.sae == null ? 'none (not in view)' : fmt(r.sae, 3)],
     ['pixel error', fmt(r.pixel_error_px, 0, ' px')],
     ['final pose', p ? `${fmt(p.x, 2)}, ${fmt(p.y, 2)} m, ${fmt(deg(p.theta), 0, '°')}` : 'n/a'],
     ['replans', String(r.replans ?? 'n/a')],

@@ -33,7 +33,16 @@ export function occupancyLayer(map) {
     px.set(rgb, o);
     px[o + 3] = 255;
   });
-  return {canvas, width: map.width, height: map.height, resolution: map.resolution, origin: map.origin};
+  const {width, height, resolution, origin} = map;
+  // Whether the map point (x, y) is an occupied cell: where a camera ray stops.
+  const blocked = (x, y) => {
+    const cx = Math.floor((x - origin.x) / resolution);
+    const cy = Math.floor((y - origin.y) / resolution);
+    if (cx < 0 || cy < 0 || cx >= width || cy >= height) return true;
+    const v = cells[cy * width + cx];
+    return v >= 65 && v <= 127;
+  };
+  return {canvas, width, height, resolution, origin, blocked};
 }
 
 // A probability map (stream topic "map" with kind "probability", or the REST JSON whose p_l
