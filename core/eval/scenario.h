@@ -13,7 +13,7 @@
 
 namespace vlpg {
 
-// The perturbations of the evaluation (README "Evaluation"; paper Sec. I: occlusion,
+// The perturbations of the evaluation (docs/evaluation.md; paper Sec. I: occlusion,
 // displacement, localization error), applied after the VLPG was built.
 enum class Perturbation { kNominal, kOccluded, kDisplaced, kLocalizationNoise, kRandomStart };
 
@@ -24,7 +24,7 @@ std::optional<Perturbation> parse_perturbation(std::string_view name);
 struct ScenarioOptions {
   OccluderOptions occluder;               // The box put on the initial viewpoint's sight line.
   double occluder_fraction = 0.5;         // ... this far from the viewpoint to the object, (0, 1).
-  double displace_min_m = 0.5;            // Displacement distance range, m (README "Evaluation").
+  double displace_min_m = 0.5;            // Displacement distance range, m (docs/evaluation.md).
   double displace_max_m = 1.5;            // m, >= displace_min_m.
   double start_sigma_xy_m = 0.15;         // Localization noise: start estimate error, m.
   double start_sigma_theta_rad = 0.08;    // ... and heading error, rad.

@@ -107,7 +107,10 @@ EpisodeRecord read_episode(const json& object) {
   r.success = f.boolean("success");
   r.outcome = f.string("outcome");
   r.pixel_error_px = optional_number(f, "pixel_error_px");
-  r.angular_error_deg = f.number("angular_error_deg");
+  // Null where nothing ended in view; the record keeps its default (180 deg) there.
+  if (const std::optional<double> angle = optional_number(f, "angular_error_deg")) {
+    r.angular_error_deg = *angle;
+  }
   r.sae_term = f.number("sae_term");
   r.path_length_m = f.number("path_length_m");
   r.sim_time_s = f.number("sim_time_s");
@@ -144,7 +147,8 @@ json episode_to_json(const EpisodeRecord& r, const EpisodeJsonOptions& options) 
             {"success", r.success},
             {"outcome", r.outcome},
             {"pixel_error_px", r.pixel_error_px ? json(*r.pixel_error_px) : json(nullptr)},
-            {"angular_error_deg", r.angular_error_deg},
+            // An angle to an object not in view measures nothing: null, as in mission results.
+            {"angular_error_deg", r.success ? json(r.angular_error_deg) : json(nullptr)},
             {"sae_term", r.sae_term},
             {"path_length_m", r.path_length_m},
             {"sim_time_s", r.sim_time_s},

@@ -10,7 +10,7 @@
 
 namespace vlpg::server::foxglove {
 
-// The channels the Foxglove endpoint advertises (README "Open in Foxglove"). Every one but
+// The channels the Foxglove endpoint advertises (docs/foxglove.md). Every one but
 // kEvents and kLog is latest-only for a slow client, as the dashboard stream's pose/map/frame
 // topics.
 enum class Channel {

@@ -1,4 +1,4 @@
-// Browser test of the origin rules (README "What the defaults protect against"): a page served
+// Browser test of the origin rules (docs/service.md, "What the defaults protect against"): a page served
 // from another origin in Debian's chromium (playwright-core, never a downloaded browser) tries
 // what any web page the user opens could try against the service on loopback: a simple
 // cross-site POST that starts a mission, a preflighted JSON POST, WebSockets to the dashboard

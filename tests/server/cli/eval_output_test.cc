@@ -104,6 +104,19 @@ TEST(EvalOutputTest, JsonRoundTripsEveryField) {
   EXPECT_TRUE(episode_to_json(bare)["pixel_error_px"].is_null());
 }
 
+// A failure has nothing in view: no angle in the file (it read 180 deg), the SAE summand stays 0.
+TEST(EvalOutputTest, AFailureWritesNoAngularError) {
+  EpisodeRecord failed = full_record();
+  failed.success = false;
+  failed.outcome = "not_found";
+  failed.angular_error_deg = 160.4;
+  failed.sae_term = 0.0;
+  const nlohmann::json j = episode_to_json(failed, exact());
+  EXPECT_TRUE(j["angular_error_deg"].is_null()) << j["angular_error_deg"];
+  EXPECT_EQ(j["sae_term"], 0.0);
+  EXPECT_EQ(episode_from_json(j).angular_error_deg, EpisodeRecord{}.angular_error_deg);
+}
+
 TEST(EvalOutputTest, RoundsProbabilitiesToTheDecimalsAsked) {
   const EpisodeRecord r = full_record();
   const nlohmann::json j = episode_to_json(r);  // Three decimals by default.
