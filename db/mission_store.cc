@@ -124,28 +124,31 @@ std::vector<MissionEventRow> MissionStore::events_after(std::int64_t after_seq,
 }
 
 std::optional<std::string> MissionStore::latest_probability_map(std::int64_t mission) {
-  // Only replans and aborts carry a map (the controller's rule), and few events do at all:
-  // the kinds keep json_extract() off the rest of the mission's events.
-  Statement q = db_.prepare(
-      "SELECT json_extract(payload, '$.probability_map') FROM mission_events WHERE mission_id = "
-      "?1 AND type IN (?2, ?3) AND json_extract(payload, '$.probability_map') IS NOT NULL ORDER "
-      "BY seq DESC LIMIT 1");
-  q.bind(1, mission)
-      .bind(2, to_string(MissionEventKind::kReplan))
-      .bind(3, to_string(MissionEventKind::kAborted));
-  if (!q.step()) return std::nullopt;
-  return q.column_text(0);
+  // Only replans and aborts carry a map (the controller's rule).
+  return newest_member(mission, "$.probability_map",
+                       {MissionEventKind::kReplan, MissionEventKind::kAborted});
 }
 
 std::optional<std::string> MissionStore::final_frame_jpeg(std::int64_t mission) {
+  return newest_member(
+      mission, "$.frame.jpeg",
+      {MissionEventKind::kSucceeded, MissionEventKind::kCanceled, MissionEventKind::kAborted});
+}
+
+std::optional<std::string> MissionStore::newest_member(
+    std::int64_t mission, std::string_view json_path,
+    std::initializer_list<MissionEventKind> kinds) {
+  // Few events carry the member at all: the kinds keep json_extract() off the rest.
+  std::string placeholders;
+  for (std::size_t i = 0; i < kinds.size(); ++i) {
+    placeholders += (i == 0 ? "?" : ", ?") + std::to_string(i + 3);
+  }
   Statement q = db_.prepare(
-      "SELECT json_extract(payload, '$.frame.jpeg') FROM mission_events WHERE mission_id = ?1 "
-      "AND type IN (?2, ?3, ?4) AND json_extract(payload, '$.frame.jpeg') IS NOT NULL ORDER BY "
-      "seq DESC LIMIT 1");
-  q.bind(1, mission)
-      .bind(2, to_string(MissionEventKind::kSucceeded))
-      .bind(3, to_string(MissionEventKind::kCanceled))
-      .bind(4, to_string(MissionEventKind::kAborted));
+      "SELECT json_extract(payload, ?2) FROM mission_events WHERE mission_id = ?1 AND type IN (" +
+      placeholders + ") AND json_extract(payload, ?2) IS NOT NULL ORDER BY seq DESC LIMIT 1");
+  q.bind(1, mission).bind(2, json_path);
+  int index = 3;
+  for (const MissionEventKind kind : kinds) q.bind(index++, to_string(kind));
   if (!q.step()) return std::nullopt;
   return q.column_text(0);
 }

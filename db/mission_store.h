@@ -2,6 +2,7 @@
 #define VLPG_DB_MISSION_STORE_H_
 
 #include <cstdint>
+#include <initializer_list>
 #include <map>
 #include <optional>
 #include <string>
@@ -78,6 +79,10 @@ class MissionStore {
   int abort_unfinished(std::string_view reason, double stamp_s, std::string_view payload);
 
  private:
+  // The JSON text at 'json_path' of the newest event of 'mission' of one of 'kinds' that has it.
+  std::optional<std::string> newest_member(std::int64_t mission, std::string_view json_path,
+                                           std::initializer_list<MissionEventKind> kinds);
+
   Database& db_;
 };
 
