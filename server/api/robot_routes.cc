@@ -19,7 +19,37 @@ json capabilities_json(const RobotCapabilities& c) {
   return caps;
 }
 
-json robot_status_json(const MissionService& missions, const robot::RobotLink* link) {
+json topic_json(const robot::ros2::TopicStatus& t) {
+  return {{"role", t.role},         {"topic", t.topic},     {"types", t.types},
+          {"required", t.required}, {"state", t.state},     {"advertised_type", t.advertised_type},
+          {"messages", t.messages}, {"invalid", t.invalid}, {"bytes", t.bytes}};
+}
+
+// A ROS 2 robot: the bridge, every topic read with its state, and why no mission can run.
+json ros2_status_json(const MissionService& missions, const robot::ros2::Ros2Link& link) {
+  const robot::ros2::Ros2LinkStatus s = link.status();
+  json topics = json::array();
+  for (const auto& t : s.topics) topics.push_back(topic_json(t));
+  const auto problem = link.problem();
+  return {{"mode", missions.robot_mode()},
+          {"connected", s.connected},
+          {"bridge", s.url},
+          {"name", s.connected ? json(s.server_name) : json()},
+          {"session", s.connected ? json(s.session) : json()},
+          {"capabilities", s.connected ? capabilities_json(s.capabilities) : json::array()},
+          {"cmd_vel_type", s.cmd_vel_type},
+          {"odometry_age_s", s.odometry_age_s >= 0.0 ? json(s.odometry_age_s) : json()},
+          {"connections", s.connections},
+          {"topics", topics},
+          {"problem", problem ? json(*problem) : json()},
+          {"messages_out", s.messages_out},
+          {"bytes_in", s.bytes_in},
+          {"bytes_out", s.bytes_out}};
+}
+
+json robot_status_json(const MissionService& missions, const robot::RobotLink* link,
+                       const robot::ros2::Ros2Link* ros2) {
+  if (ros2) return ros2_status_json(missions, *ros2);
   json out = {{"mode", missions.robot_mode()}};
   if (!link) {
     out["connected"] = true;
@@ -44,10 +74,10 @@ json robot_status_json(const MissionService& missions, const robot::RobotLink* l
 }  // namespace
 
 void register_robot_routes(http::Router& router, const MissionService& missions,
-                           const robot::RobotLink* link) {
+                           const robot::RobotLink* link, const robot::ros2::Ros2Link* ros2) {
   router.add("GET", "/api/v1/robot", http::RouteAccess::kRead,
-             [&missions, link](const http::RouteRequest&) {
-               return http::json_response(200, robot_status_json(missions, link));
+             [&missions, link, ros2](const http::RouteRequest&) {
+               return http::json_response(200, robot_status_json(missions, link, ros2));
              });
 }
 

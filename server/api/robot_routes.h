@@ -7,14 +7,17 @@
 #include "server/http/router.h"
 #include "server/robot/robot_link.h"
 #include "server/robot/robot_session.h"
+#include "server/robot/ros2/ros2_link.h"
 #include "server/service/mission_service.h"
 
 namespace vlpg::server {
 
 // GET /api/v1/robot: which robot missions run on and, for the robot link, whether it is
-// connected. 'link' is null in "sim" mode. Everything must outlive the router.
+// connected; for a ROS 2 robot ('ros2'), the bridge, each topic's state and why no mission
+// can run. 'link' and 'ros2' are null unless in those modes. Everything must outlive the router.
 void register_robot_routes(http::Router& router, const MissionService& missions,
-                           const robot::RobotLink* link);
+                           const robot::RobotLink* link,
+                           const robot::ros2::Ros2Link* ros2 = nullptr);
 // The robot link's WebSocket at /api/v1/robot (the bearer token guards it like a mutating
 // endpoint) and its metrics. Call before server.listen().
 void register_robot_link(http::HttpServer& server, http::MetricsRegistry& metrics,

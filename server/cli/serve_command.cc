@@ -15,7 +15,9 @@
 #include "server/http/http_server.h"
 #include "server/http/static_files.h"
 #include "server/robot/remote_robot_driver.h"
+#include "server/robot/ros2/ros2_robot_driver.h"
 #include "server/robot/sim_robot_driver.h"
+#include "server/service/ros2_serve_options.h"
 #include "server/service/world_ground_truth.h"
 #include "server/world/world_json.h"
 
@@ -82,11 +84,18 @@ MissionServiceOptions mission_options(const ServeOptions& options, const GraphSe
   return m;
 }
 
-// The robot missions drive: whichever connects at /api/v1/robot with 'link', else the
-// in-process simulator in 'world'. 'world' must outlive the driver.
+// The robot missions drive: the ROS 2 robot behind 'ros2', whichever connects at
+// /api/v1/robot with 'link', else the in-process simulator in 'world'. 'world' and 'ros2' must
+// outlive the driver.
 std::unique_ptr<robot::RobotDriver> mission_robot(const World& world,
                                                   const MissionServiceOptions& m,
-                                                  robot::RobotLink* link) {
+                                                  robot::RobotLink* link,
+                                                  robot::ros2::Ros2Link* ros2,
+                                                  const robot::ros2::Ros2Options& ros2_options) {
+  // No detector here yet: a ROS 2 robot's boxes come from its detections topic.
+  if (ros2) {
+    return std::make_unique<robot::ros2::Ros2RobotDriver>(*ros2, world.map, nullptr, ros2_options);
+  }
   if (link) return std::make_unique<robot::RemoteRobotDriver>(*link, world.map);
   return std::make_unique<robot::SimRobotDriver>(world, m.start, m.robot, m.sim_rate);
 }
@@ -152,14 +161,18 @@ int serve(const ServeOptions& options, http::JsonLog& log) {
   // "remote": missions drive whichever robot connects at /api/v1/robot (README "Robot link").
   std::unique_ptr<robot::RobotLink> link;
   if (options.robot == "remote") link = std::make_unique<robot::RobotLink>();
+  // "ros2": missions drive the ROS 2 robot behind foxglove_bridge (docs/ros2.md).
+  const robot::ros2::Ros2Options ros2 = ros2_options(options);
+  std::unique_ptr<robot::ros2::Ros2Link> ros2_link;
+  if (options.robot == "ros2") ros2_link = std::make_unique<robot::ros2::Ros2Link>(ros2, log);
   const MissionServiceOptions mission = mission_options(options, *graph);
   // The world is the simulator's, and the truth of a simulated remote robot that reports its
   // true pose; a real robot reports none, so nothing is scored.
-  MissionService missions(mission_robot(graph->world(), mission, link.get()),
+  MissionService missions(mission_robot(graph->world(), mission, link.get(), ros2_link.get(), ros2),
                           mission_hooks(*graph, log), hub, log, mission,
                           std::make_unique<WorldGroundTruth>(graph->world(), mission.robot.camera));
   register_mission_routes(router, missions);
-  register_robot_routes(router, missions, link.get());
+  register_robot_routes(router, missions, link.get(), ros2_link.get());
   register_mission_metrics(metrics, missions);
   context.shutdown_hooks.push_back([&missions](std::string_view reason) {
     missions.shutdown("service shutting down (" + std::string(reason) + ")");
@@ -174,6 +187,7 @@ int serve(const ServeOptions& options, http::JsonLog& log) {
         std::chrono::seconds(static_cast<long>(std::max(1.0, options.robot_timeout_s)));
     register_robot_link(server, metrics, *link, log, robot_options);
   }
+  if (ros2_link) ros2_link->start();
   const unsigned short port = server.listen();
   log.info("listening",
            {{"bind", options.bind}, {"port", port}, {"io_threads", options.io_threads}});

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "server/http/origin_policy.h"
+#include "server/service/ros2_serve_options.h"
 
 extern char** environ;
 
@@ -209,11 +210,35 @@ std::vector<Setting> settings() {
       integer("clip_text_heads", &O::clip_text_heads,
               "encoder=clip: text attention heads; 0 infers width / 64 as openai/CLIP does"),
       text("robot", &O::robot,
-           "sim: the in-process simulated robot; remote: a robot connects at /api/v1/robot"),
+           "sim: the in-process simulated robot; remote: a robot connects at /api/v1/robot; "
+           "ros2: a ROS 2 robot through foxglove_bridge at ros2_bridge"),
       real("robot_timeout_s", &O::robot_timeout_s,
            "a remote robot silent this long (pings included) is disconnected, s"),
       integer("robot_message_max_bytes", &O::robot_message_max_bytes,
               "largest robot-link message (maps, JPEG frames)"),
+      text("ros2_bridge", &O::ros2_bridge, "robot=ros2: foxglove_bridge, ws://host:port"),
+      text("ros2_odom_topic", &O::ros2_odom_topic, "robot=ros2: nav_msgs/Odometry"),
+      text("ros2_tf_topic", &O::ros2_tf_topic, "robot=ros2: tf2_msgs/TFMessage"),
+      text("ros2_tf_static_topic", &O::ros2_tf_static_topic, "robot=ros2: static transforms"),
+      text("ros2_map_topic", &O::ros2_map_topic, "robot=ros2: nav_msgs/OccupancyGrid (latched)"),
+      text("ros2_camera_topic", &O::ros2_camera_topic,
+           "robot=ros2: sensor_msgs/CompressedImage or sensor_msgs/Image"),
+      text("ros2_camera_info_topic", &O::ros2_camera_info_topic,
+           "robot=ros2: sensor_msgs/CameraInfo; empty for none"),
+      text("ros2_cmd_vel_topic", &O::ros2_cmd_vel_topic,
+           "robot=ros2: geometry_msgs/Twist, or TwistStamped when advertised so"),
+      text("ros2_goal_topic", &O::ros2_goal_topic, "robot=ros2: geometry_msgs/PoseStamped goals"),
+      text("ros2_detections_topic", &O::ros2_detections_topic,
+           "robot=ros2: std_msgs/String detections from the robot; empty: detect here"),
+      text("ros2_map_frame", &O::ros2_map_frame, "robot=ros2: the map's frame"),
+      text("ros2_odom_frame", &O::ros2_odom_frame, "robot=ros2: odometry's frame"),
+      text("ros2_base_frame", &O::ros2_base_frame, "robot=ros2: the robot's frame"),
+      text("ros2_control", &O::ros2_control,
+           "robot=ros2: auto (goal_pose when the goal topic is advertised), cmd_vel, goal_pose"),
+      real("ros2_odom_timeout_s", &O::ros2_odom_timeout_s,
+           "robot=ros2: no odometry this long stops missions, s"),
+      real("ros2_tf_timeout_s", &O::ros2_tf_timeout_s,
+           "robot=ros2: a map -> odom transform this much older than odometry stops missions, s"),
   };
 }
 
@@ -342,8 +367,16 @@ void ServeOptions::validate() const {
   }
   if (clip_threads < 1 || clip_threads > 64) reject("clip_threads", "must be in [1, 64]");
   if (clip_text_heads < 0 || clip_text_heads > 64) reject("clip_text_heads", "must be in [0, 64]");
-  if (robot != "sim" && robot != "remote") {
-    reject("robot", "must be sim or remote, got '" + robot + "'");
+  if (robot != "sim" && robot != "remote" && robot != "ros2") {
+    reject("robot", "must be sim, remote or ros2, got '" + robot + "'");
+  }
+  try {
+    ros2_options(*this).validate();
+  } catch (const std::invalid_argument& e) {
+    // "Ros2Options.odom_topic must ..." names the serve key ros2_odom_topic.
+    std::string what = e.what();
+    if (what.rfind("Ros2Options.", 0) == 0) what = "ros2_" + what.substr(12);
+    throw ServeConfigError(what);
   }
   if (!(robot_timeout_s > 0.0 && robot_timeout_s <= 3600.0)) {
     reject("robot_timeout_s", "must be in (0, 3600]");

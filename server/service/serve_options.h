@@ -55,10 +55,30 @@ struct ServeOptions {
   std::filesystem::path clip_weights;  // encoder=clip: .safetensors (openai/CLIP names).
   std::filesystem::path clip_vocab;    // encoder=clip: bpe_simple_vocab_16e6.txt.gz.
   int clip_threads = 1;                // encoder=clip: threads of one forward pass, 1..64.
-  int clip_text_heads = 0;    // encoder=clip: text attention heads; 0: width / 64 (openai's rule).
-  std::string robot = "sim";  // "sim": the in-process simulated robot; "remote": the robot link.
+  int clip_text_heads = 0;  // encoder=clip: text attention heads; 0: width / 64 (openai's rule).
+  // "sim": the in-process simulated robot; "remote": the robot link; "ros2": a ROS 2 robot
+  // through foxglove_bridge at ros2_bridge (docs/ros2.md).
+  std::string robot = "sim";
   double robot_timeout_s = 5.0;  // A remote robot silent (pings included) this long is gone, > 0.
   std::size_t robot_message_max_bytes = 4 << 20;  // Largest robot-link message, >= 1024.
+  // robot=ros2: foxglove_bridge's address and the robot's topics and frames (ROS defaults; the
+  // meaning and defaults of each: Ros2Options, server/robot/ros2/ros2_options.h).
+  std::string ros2_bridge = "ws://127.0.0.1:8765";
+  std::string ros2_odom_topic = "/odom";
+  std::string ros2_tf_topic = "/tf";
+  std::string ros2_tf_static_topic = "/tf_static";
+  std::string ros2_map_topic = "/map";
+  std::string ros2_camera_topic = "/camera/image_raw/compressed";
+  std::string ros2_camera_info_topic = "/camera/camera_info";  // "" for none.
+  std::string ros2_cmd_vel_topic = "/cmd_vel";
+  std::string ros2_goal_topic = "/goal_pose";
+  std::string ros2_detections_topic;  // "" for none: the service's detector runs.
+  std::string ros2_map_frame = "map";
+  std::string ros2_odom_frame = "odom";
+  std::string ros2_base_frame = "base_link";
+  std::string ros2_control = "auto";  // auto, cmd_vel or goal_pose.
+  double ros2_odom_timeout_s = 1.0;   // No odometry this long stops missions, s, > 0.
+  double ros2_tf_timeout_s = 2.0;     // A map -> odom transform this stale stops them, s, > 0.
 
   // Throws ServeConfigError naming the first invalid field, including a non-loopback 'bind'
   // without a token.

@@ -114,9 +114,9 @@ TfMessage decode_tf_message(std::string_view cdr) {
   return m;
 }
 
-OccupancyGrid decode_occupancy_grid(std::string_view cdr) {
+OccupancyGridMessage decode_occupancy_grid(std::string_view cdr) {
   CdrReader r(cdr);
-  OccupancyGrid m;
+  OccupancyGridMessage m;
   m.header = read_header(r);
   m.map_load_time = read_time(r);
   m.resolution = r.f32();

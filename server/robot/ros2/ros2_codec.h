@@ -13,7 +13,7 @@ namespace vlpg::server::robot::ros2 {
 
 Odometry decode_odometry(std::string_view cdr);
 TfMessage decode_tf_message(std::string_view cdr);
-OccupancyGrid decode_occupancy_grid(std::string_view cdr);
+OccupancyGridMessage decode_occupancy_grid(std::string_view cdr);
 CompressedImage decode_compressed_image(std::string_view cdr);
 Image decode_image(std::string_view cdr);
 CameraInfo decode_camera_info(std::string_view cdr);

@@ -74,7 +74,7 @@ struct TransformStamped {  // geometry_msgs/TransformStamped.
 struct TfMessage {  // tf2_msgs/TFMessage.
   std::vector<TransformStamped> transforms;
 };
-struct OccupancyGrid {  // nav_msgs/OccupancyGrid with its MapMetaData flattened.
+struct OccupancyGridMessage {  // nav_msgs/OccupancyGrid with its MapMetaData flattened.
   Header header;
   Time map_load_time;
   float resolution = 0.0F;  // m/cell.

@@ -52,7 +52,7 @@ TEST(Ros2CodecTest, DecodesTfMessage) {
 }
 
 TEST(Ros2CodecTest, DecodesOccupancyGrid) {
-  const OccupancyGrid m = decode_occupancy_grid(golden("occupancy_grid"));
+  const OccupancyGridMessage m = decode_occupancy_grid(golden("occupancy_grid"));
   EXPECT_EQ(m.header.frame_id, "map");
   EXPECT_EQ(m.map_load_time.nanosec, 5U);
   EXPECT_FLOAT_EQ(m.resolution, 0.05F);

@@ -1,0 +1,26 @@
+#include "server/robot/ros2/ros2_robot_driver.h"
+
+namespace vlpg::server::robot::ros2 {
+
+Ros2RobotDriver::Ros2RobotDriver(Ros2Link& link, const OccupancyGrid& fallback_map,
+                                 const Detector* detector, const Ros2Options& options,
+                                 std::chrono::milliseconds max_wait)
+    : link_(link), robot_(link, fallback_map, detector, options), max_wait_(max_wait) {
+  robot_.refresh();
+}
+
+bool Ros2RobotDriver::cycle() {
+  const std::uint64_t seen = robot_.snapshot().odometry_count;
+  const bool fresh = link_.wait_for_odometry(seen, std::chrono::steady_clock::now() + max_wait_);
+  robot_.refresh();
+  return fresh;
+}
+
+std::optional<cv::Mat> Ros2RobotDriver::take_frame() {
+  const std::optional<CameraFrame> frame = robot_.latest_frame();
+  if (!frame || frame->sequence == frames_taken_) return std::nullopt;
+  frames_taken_ = frame->sequence;
+  return frame->bgr;
+}
+
+}  // namespace vlpg::server::robot::ros2
