@@ -116,3 +116,21 @@ if(VLPG_NODE AND VLPG_NPM)
 else()
   message(STATUS "foxglove_e2e skipped: needs node and npm (docker/install-deps.sh)")
 endif()
+
+# `serve --robot ros2` (tests/e2e/ros2) against Foxglove's own FoxgloveServer playing a ROS 2
+# robot through foxglove_bridge's protocol, the simulator (`vlpg-nav sim-robot`) behind it and
+# every message in ROS 2 CDR by @foxglove/rosmsg2-serialization (exact versions in the
+# lockfile). RUN_SERIAL: the robot runs in (4x) real time. It prints the odometry -> cmd_vel
+# latency and the bandwidth of every topic.
+if(VLPG_NODE AND VLPG_NPM)
+  set(VLPG_ROS2_E2E_DIR ${CMAKE_CURRENT_BINARY_DIR}/e2e/ros2)
+  vlpg_npm_fixture(ros2_e2e e2e/ros2)
+  add_test(NAME ros2_e2e
+           COMMAND ${VLPG_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/e2e/ros2/ros2_e2e.mjs
+                   $<TARGET_FILE:vlpg-nav>)
+  set_tests_properties(ros2_e2e PROPERTIES LABELS e2e TIMEOUT 900 RUN_SERIAL TRUE
+                       FIXTURES_REQUIRED ros2_e2e_deps
+                       ENVIRONMENT "VLPG_SOURCE_DIR=${PROJECT_SOURCE_DIR};VLPG_ROS2_NODE_MODULES=${VLPG_ROS2_E2E_DIR}/node_modules")
+else()
+  message(STATUS "ros2_e2e skipped: needs node and npm (docker/install-deps.sh)")
+endif()

@@ -95,6 +95,7 @@ void Ros2Link::on_connected(const ServerInfo& info) {
     server_ = info;
     connected_ = true;
     session = ++session_;
+    grace_over_ = false;
     state_.reset(session);
     channels_.clear();
     client_advertised_.clear();
@@ -228,6 +229,7 @@ void Ros2Link::on_disconnected(const std::string& why) {
 void Ros2Link::report_missing(std::uint64_t session) {
   const std::lock_guard<std::mutex> lock(mutex_);
   if (session != session_ || !connected_) return;
+  grace_over_ = true;
   for (TopicStatus& input : inputs_) {
     if (input.state != "waiting") continue;
     input.state = "missing";
@@ -244,6 +246,11 @@ void Ros2Link::report_missing(std::uint64_t session) {
 Ros2Snapshot Ros2Link::snapshot() const {
   const std::lock_guard<std::mutex> lock(mutex_);
   return state_.snapshot();
+}
+
+bool Ros2Link::advertises(const std::string& topic) const {
+  return std::any_of(channels_.begin(), channels_.end(),
+                     [&topic](const auto& entry) { return entry.second.topic == topic; });
 }
 
 std::string Ros2Link::cmd_vel_type_locked() const {
@@ -338,6 +345,13 @@ void Ros2Link::publish(Output output, const char* type, std::string payload) {
     {
       const std::lock_guard<std::mutex> lock(mutex_);
       if (!connected_ || !server_.has("clientPublish")) return;
+      // Until the robot has said what its cmd_vel is (or topic_grace_s passed without a word),
+      // a command could create the topic with the wrong type on the robot; and one encoded
+      // before the advertise that changed the type is dropped, the next cycle sends another.
+      if (output == Output::kCmdVel && (type != cmd_vel_type_locked() ||
+                                        (!grace_over_ && !advertises(options_.cmd_vel_topic)))) {
+        return;
+      }
       // A channel carries one type: when the robot's advertise changed what cmd_vel is
       // (Twist before it arrived, TwistStamped after), the channel is advertised anew.
       const auto advertised = client_advertised_.find(id);

@@ -94,6 +94,7 @@ class Ros2Link final : private FoxgloveClientListener {
   void report_missing(std::uint64_t session);
   void publish(Output output, const char* type, std::string payload);
   std::string cmd_vel_type_locked() const;
+  bool advertises(const std::string& topic) const;  // Under the lock.
   RobotCapabilities capabilities_locked() const;
 
   Ros2Options options_;
@@ -112,6 +113,7 @@ class Ros2Link final : private FoxgloveClientListener {
   std::map<std::uint32_t, ServerChannel> channels_;  // What the bridge advertises, by id.
   ServerInfo server_;
   bool connected_ = false;
+  bool grace_over_ = false;  // topic_grace_s passed since this session's serverInfo.
   std::uint64_t session_ = 0;
   std::map<std::uint32_t, std::string> client_advertised_;  // Channel -> type, this session.
   std::chrono::steady_clock::time_point last_odometry_wall_;

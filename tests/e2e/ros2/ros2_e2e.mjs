@@ -43,9 +43,9 @@ async function startServe(robot) {
   const serve = spawnLogged(["serve", "--port", "0", "--db", path.join(tmp, "graph.sqlite"), "--world", world,
                              "--web-root", path.join(source, "web"), "--robot", "ros2",
                              "--ros2-bridge", robot.bridgeUrl, "--ros2-detections-topic", "/vlpg/detections",
-                             // Two cores shared with other suites stall processes for a second
-                             // at times; a real robot's odometry gap would be news after 1 s.
-                             "--ros2-odom-timeout-s", "5"],
+                             // Two cores shared with other suites stall the simulator for
+                             // seconds at times (3.6 s seen); on a robot 1 s is already news.
+                             "--ros2-odom-timeout-s", "10"],
                             "serve.log");
   const deadline = Date.now() + 60000;
   while (Date.now() < deadline) {
@@ -81,8 +81,8 @@ const robotReady = (base) => waitFor("a ready ROS 2 robot", async () => {
   return s.connected && s.problem === null ? s : null;
 }, 30000);
 
-async function postMission(base, text) {
-  await robotReady(base);
+async function postMission(base, text, { whenReady = true } = {}) {
+  if (whenReady) await robotReady(base);
   const r = await fetch(`${base}/api/v1/missions`, {
     method: "POST", headers: { "content-type": "application/json" }, body: JSON.stringify({ text }),
   });
@@ -127,6 +127,7 @@ async function main() {
     const done = await missionIn(base, first.body.id, ["succeeded", "aborted", "failed", "canceled"], 240000);
     check(done.state === "succeeded", `"view the stove" over TwistStamped ${done.state} ${done.reason ?? ""}`);
     const seconds = (performance.now() - t0) / 1000;
+    console.log(`longest gap between the simulator's odometry messages: ${robot.maxOdomGapMs?.toFixed(0)} ms`);
     const cmd = robot.received.filter((m) => m.topic === "/cmd_vel");
     check(cmd.length > 10 && cmd.every((m) => m.schemaName === "geometry_msgs/msg/TwistStamped"),
           `${cmd.length} /cmd_vel messages, all geometry_msgs/msg/TwistStamped`);
@@ -165,6 +166,23 @@ async function main() {
     check(twists.length > 10 && twists.every((m) => m.schemaName === "geometry_msgs/msg/Twist"),
           `${twists.length} /cmd_vel messages, all geometry_msgs/msg/Twist`);
 
+    // 2b. A Nav2 robot (it advertises /goal_pose): "view the stove" over goal_pose.
+    robot.restartBridge({ nav2: true });
+    const nav2Status = await robotReady(base);
+    check(nav2Status.capabilities.includes("goal_pose") && !nav2Status.capabilities.includes("cmd_vel"),
+          `with /goal_pose advertised the service drives by goal_pose (${nav2Status.capabilities})`);
+    const goalsBefore = robot.received.length;
+    const nav = await postMission(base, "view the stove");
+    const navDone = await missionIn(base, nav.body.id, ["succeeded", "aborted", "failed", "canceled"], 300000);
+    check(navDone.state === "succeeded", `"view the stove" over /goal_pose ${navDone.state} ${navDone.reason ?? ""}`);
+    const goals = robot.received.slice(goalsBefore).filter((m) => m.topic === "/goal_pose");
+    check(goals.length >= 1 && goals.every((m) => m.schemaName === "geometry_msgs/msg/PoseStamped" &&
+                                                  m.message.header.frame_id === "map"),
+          `${goals.length} /goal_pose messages, all geometry_msgs/msg/PoseStamped in map`);
+    check(robot.received.slice(goalsBefore).every((m) => m.topic !== "/cmd_vel"),
+          "no /cmd_vel from the service to a Nav2 robot");
+    robot.restartBridge({});
+
     // 3. Stale TF mid-mission: the mission aborts naming the transform.
     const fourth = await postMission(base, "view the tv");
     await missionIn(base, fourth.body.id, ["executing"], 20000);
@@ -182,8 +200,10 @@ async function main() {
     }, 20000);
     check(/\/odom is geometry_msgs\/msg\/Twist/.test(wrong.problem ?? ""), `problem: "${wrong.problem}"`);
     check(logHas(serve, "refused a topic of the wrong type"), "the log names the refused topic");
-    const refused = await postMission(base, "view the stove");
-    check(refused.status === 503, `a mission is refused while /odom has the wrong type (${refused.status})`);
+    const refused = await postMission(base, "view the stove", { whenReady: false });
+    check(refused.status === 409 && refused.body.error?.code === "robot_unavailable" &&
+          /\/odom is geometry_msgs/.test(refused.body.error?.message ?? ""),
+          `a mission is refused while /odom has the wrong type: ${refused.status} "${refused.body.error?.message}"`);
 
     // 5. A missing camera topic: named in /api/v1/robot after the grace period, and logged.
     robot.restartBridge({ noCamera: true });

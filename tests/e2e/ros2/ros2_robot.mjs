@@ -7,6 +7,7 @@
 import { createRequire } from "node:module";
 import http from "node:http";
 import path from "node:path";
+import { Nav2StandIn } from "./nav2_stand_in.mjs";
 import { readCdr, ros2Channel, writeCdr } from "./ros2_types.mjs";
 
 const modules = process.env.VLPG_ROS2_NODE_MODULES ??
@@ -42,7 +43,8 @@ async function listen(server) {
 
 export class Ros2Robot {
   // faults: { odomSchema: "geometry_msgs/msg/Twist" (advertise /odom as another type),
-  //           noCamera: true, noTf: true (publish no map -> odom), cmdVelType }.
+  //           noCamera: true, noTf: true (publish no map -> odom), cmdVelType,
+  //           nav2: true (a Nav2 robot: /goal_pose is advertised and driven to) }.
   constructor() {
     this.cmdVelType = "geometry_msgs/msg/TwistStamped";
     this.faults = {};
@@ -55,6 +57,7 @@ export class Ros2Robot {
     this.clientAdvertised = [];
     this.detectTarget = null;
     this.tfStopped = false;
+    this.nav = new Nav2StandIn();
   }
 
   // The robot-link side (sim-robot connects here) and the Foxglove side (the service).
@@ -114,6 +117,8 @@ export class Ros2Robot {
       detections: add("/vlpg/detections", "std_msgs/msg/String"),
       // The base listens on /cmd_vel (foxglove_bridge advertises subscribed topics too).
       cmdVel: add("/cmd_vel", f.cmdVelType ?? this.cmdVelType),
+      // bt_navigator subscribes to /goal_pose on a Nav2 robot.
+      goal: f.nav2 ? add("/goal_pose", "geometry_msgs/msg/PoseStamped") : null,
     };
     this.topicById = new Map();
     for (const [key, id] of Object.entries(this.channels)) {
@@ -164,6 +169,9 @@ export class Ros2Robot {
         }
       }
       this.#toRobot({ op: "cmd_vel", linear: twist.linear, angular: twist.angular });
+    } else if (channel.topic === "/goal_pose" && this.faults.nav2) {
+      const p = message.pose;
+      this.nav.setGoal({ x: p.position.x, y: p.position.y, theta: yawOf(p.orientation) }, this.truth);
     } else if (channel.topic === "/vlpg/detection_target") {
       this.detectTarget = message.data;
       this.#toRobot({ op: "detect", object: message.data || null });
@@ -199,6 +207,7 @@ export class Ros2Robot {
 
   #onMap(m) {
     const g = m.map;
+    this.nav.setMap(g);
     this.#publish("map", "nav_msgs/msg/OccupancyGrid", {
       header: { stamp: m.header.stamp, frame_id: "map" },
       info: { map_load_time: m.header.stamp, resolution: g.resolution, width: g.width, height: g.height,
@@ -218,8 +227,15 @@ export class Ros2Robot {
     const stamp = m.header.stamp;
     const inMap = { x: m.pose.position.x, y: m.pose.position.y, theta: yawOf(m.pose.orientation) };
     const inOdom = mapToOdom(inMap);
+    const now = performance.now();
+    if (this.lastOdomWall !== undefined) this.maxOdomGapMs = Math.max(this.maxOdomGapMs ?? 0, now - this.lastOdomWall);
+    this.lastOdomWall = now;
     this.lastStamp = fromRosTime(stamp);
     this.truth = inMap;
+    if (this.faults.nav2) {
+      const c = this.nav.command(inMap);
+      if (c) this.#toRobot({ op: "cmd_vel", linear: { x: c.v, y: 0, z: 0 }, angular: { x: 0, y: 0, z: c.w } });
+    }
     if (!this.faults.noTf && !this.tfStopped) {
       this.#publish("tf", "tf2_msgs/msg/TFMessage", { transforms: [{
         header: { stamp, frame_id: "map" }, child_frame_id: "odom",
