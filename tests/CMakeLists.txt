@@ -83,6 +83,17 @@ function(vlpg_npm_fixture name folder)
                        ENVIRONMENT "PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1")
 endfunction()
 
+# A Node test '<name>' running tests/<script> against the real vlpg-nav, serial (its robot runs
+# in real time), with the packages of fixture <name>_deps found through the variable
+# 'modules_var' = 'modules_dir'.
+function(vlpg_node_e2e name script modules_var modules_dir)
+  add_test(NAME ${name} COMMAND ${VLPG_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/${script}
+                                $<TARGET_FILE:vlpg-nav>)
+  set_tests_properties(${name} PROPERTIES LABELS e2e TIMEOUT 900 RUN_SERIAL TRUE
+                       FIXTURES_REQUIRED ${name}_deps
+                       ENVIRONMENT "VLPG_SOURCE_DIR=${PROJECT_SOURCE_DIR};${modules_var}=${modules_dir}")
+endfunction()
+
 if(VLPG_NODE AND VLPG_NPM AND VLPG_CHROMIUM)
   set(VLPG_E2E_DIR ${CMAKE_CURRENT_BINARY_DIR}/e2e)
   vlpg_npm_fixture(dashboard_e2e e2e)
@@ -107,12 +118,8 @@ endif()
 if(VLPG_NODE AND VLPG_NPM)
   set(VLPG_FOXGLOVE_DIR ${CMAKE_CURRENT_BINARY_DIR}/foxglove)
   vlpg_npm_fixture(foxglove_e2e foxglove)
-  add_test(NAME foxglove_e2e
-           COMMAND ${VLPG_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/foxglove/foxglove_test.mjs
-                   $<TARGET_FILE:vlpg-nav>)
-  set_tests_properties(foxglove_e2e PROPERTIES LABELS e2e TIMEOUT 900 RUN_SERIAL TRUE
-                       FIXTURES_REQUIRED foxglove_e2e_deps
-                       ENVIRONMENT "VLPG_SOURCE_DIR=${PROJECT_SOURCE_DIR};VLPG_FOXGLOVE_NODE_MODULES=${VLPG_FOXGLOVE_DIR}/node_modules")
+  vlpg_node_e2e(foxglove_e2e foxglove/foxglove_test.mjs VLPG_FOXGLOVE_NODE_MODULES
+                ${VLPG_FOXGLOVE_DIR}/node_modules)
 else()
   message(STATUS "foxglove_e2e skipped: needs node and npm (docker/install-deps.sh)")
 endif()
@@ -125,12 +132,8 @@ endif()
 if(VLPG_NODE AND VLPG_NPM)
   set(VLPG_ROS2_E2E_DIR ${CMAKE_CURRENT_BINARY_DIR}/e2e/ros2)
   vlpg_npm_fixture(ros2_e2e e2e/ros2)
-  add_test(NAME ros2_e2e
-           COMMAND ${VLPG_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/e2e/ros2/ros2_e2e.mjs
-                   $<TARGET_FILE:vlpg-nav>)
-  set_tests_properties(ros2_e2e PROPERTIES LABELS e2e TIMEOUT 900 RUN_SERIAL TRUE
-                       FIXTURES_REQUIRED ros2_e2e_deps
-                       ENVIRONMENT "VLPG_SOURCE_DIR=${PROJECT_SOURCE_DIR};VLPG_ROS2_NODE_MODULES=${VLPG_ROS2_E2E_DIR}/node_modules")
+  vlpg_node_e2e(ros2_e2e e2e/ros2/ros2_e2e.mjs VLPG_ROS2_NODE_MODULES
+                ${VLPG_ROS2_E2E_DIR}/node_modules)
 else()
   message(STATUS "ros2_e2e skipped: needs node and npm (docker/install-deps.sh)")
 endif()
