@@ -127,7 +127,7 @@ endif()
 # `serve --robot ros2` (tests/e2e/ros2) against Foxglove's own FoxgloveServer playing a ROS 2
 # robot through foxglove_bridge's protocol, the simulator (`vlpg-nav sim-robot`) behind it and
 # every message in ROS 2 CDR by @foxglove/rosmsg2-serialization (exact versions in the
-# lockfile). RUN_SERIAL: the robot runs in (4x) real time. It prints the odometry -> cmd_vel
+# lockfile). RUN_SERIAL: the robot runs in (2x) real time. It prints the odometry -> cmd_vel
 # latency and the bandwidth of every topic.
 if(VLPG_NODE AND VLPG_NPM)
   set(VLPG_ROS2_E2E_DIR ${CMAKE_CURRENT_BINARY_DIR}/e2e/ros2)

@@ -5,8 +5,18 @@ namespace vlpg::server::robot::ros2 {
 Ros2RobotDriver::Ros2RobotDriver(Ros2Link& link, const OccupancyGrid& fallback_map,
                                  const Detector* detector, const Ros2Options& options,
                                  std::chrono::milliseconds max_wait)
-    : link_(link), robot_(link, fallback_map, detector, options), max_wait_(max_wait) {
+    : link_(link),
+      can_detect_(detector != nullptr || !options.detections_topic.empty()),
+      robot_(link, fallback_map, detector, options),
+      max_wait_(max_wait) {
   robot_.refresh();
+}
+
+std::optional<std::string> Ros2RobotDriver::unavailable_reason() const {
+  if (!can_detect_) {
+    return "nothing detects objects for this ROS 2 robot: set ros2_detections_topic";
+  }
+  return link_.problem();
 }
 
 bool Ros2RobotDriver::cycle() {

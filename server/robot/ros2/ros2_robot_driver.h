@@ -24,7 +24,8 @@ class Ros2RobotDriver final : public RobotDriver {
   const char* mode() const override { return "ros2"; }
   Robot& robot() override { return robot_; }
   Ros2Robot& ros2_robot() { return robot_; }
-  std::optional<std::string> unavailable_reason() const override { return link_.problem(); }
+  // The link's problem, or that nothing could detect: no detector and no detections topic.
+  std::optional<std::string> unavailable_reason() const override;
   std::uint64_t session() const override { return robot_.snapshot().session; }
   bool cycle() override;
   void interrupt() override { link_.interrupt(); }
@@ -34,6 +35,7 @@ class Ros2RobotDriver final : public RobotDriver {
 
  private:
   Ros2Link& link_;
+  bool can_detect_;
   Ros2Robot robot_;
   std::chrono::milliseconds max_wait_;
   std::uint64_t frames_taken_ = 0;

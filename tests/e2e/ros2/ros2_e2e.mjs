@@ -18,7 +18,9 @@ const here = path.dirname(new URL(import.meta.url).pathname);
 const source = process.env.VLPG_SOURCE_DIR ?? path.resolve(here, "../../..");
 const world = path.join(source, "server/worlds/two_bedroom_house");
 const tmp = fs.mkdtempSync(path.join(os.tmpdir(), "vlpg-ros2-e2e-"));
-const rate = Number(process.env.VLPG_ROS2_E2E_RATE ?? 4);
+// 2x real time: at 4x the simulator's 0.5 s command watchdog is 125 ms of wall time, which a
+// loaded CI machine overruns and the robot stalls between commands.
+const rate = Number(process.env.VLPG_ROS2_E2E_RATE ?? 2);
 const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
 
 let failures = 0;
@@ -221,6 +223,10 @@ async function main() {
       return s.connected && /no transform from map to odom/.test(s.problem ?? "") ? s : null;
     }, 20000);
     check(Boolean(noTf), `problem: "${noTf.problem}"`);
+    check(robot.undecodable.length === 0,
+          `every message the service published decoded as its advertised type ` +
+          `(${robot.undecodable.length} did not${robot.undecodable.length ? `: ${JSON.stringify(robot.undecodable[0])}` : ""})`);
+    check(robot.clientAdvertised.every((c) => c.encoding === "cdr"), "the service advertised only cdr channels");
   } finally {
     serve.kill("SIGTERM");
     sim.kill("SIGTERM");

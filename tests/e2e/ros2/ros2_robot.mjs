@@ -54,6 +54,7 @@ export class Ros2Robot {
     this.bytes = new Map();  // topic -> bytes published.
     this.received = [];  // {topic, schemaName, message} of every client message, decoded.
     this.subscribedTopics = new Set();
+    this.undecodable = [];  // Client messages Foxglove's reader could not decode as their type.
     this.clientAdvertised = [];
     this.detectTarget = null;
     this.tfStopped = false;
@@ -155,7 +156,13 @@ export class Ros2Robot {
 
   #onClientMessage(channel, data) {
     const schemaName = channel.schemaName;
-    const message = readCdr(schemaName, new Uint8Array(data.buffer, data.byteOffset, data.byteLength));
+    let message;
+    try {
+      message = readCdr(schemaName, new Uint8Array(data.buffer, data.byteOffset, data.byteLength));
+    } catch (e) {
+      this.undecodable.push({ topic: channel.topic, schemaName, error: String(e) });
+      return;
+    }
     this.received.push({ topic: channel.topic, schemaName, message });
     if (this.received.length > 20000) this.received.splice(0, 10000);
     if (channel.topic === "/cmd_vel") {
