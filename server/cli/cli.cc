@@ -22,6 +22,7 @@
 #include "server/cli/sim_robot_command.h"
 #include "server/cli/version.h"
 #include "server/world/world_json.h"
+#include "server/world/world_suite.h"
 #include "server/world/world_writer.h"
 
 namespace vlpg::server {
@@ -153,6 +154,13 @@ int run(const CliOptions& o, std::ostream& out, std::ostream& err) {
   }
   if (o.command == "version") {
     out << "vlpg-nav " << version() << "\n";
+    return 0;
+  }
+  if (o.command == "world" && o.world_action == "suite") {
+    const std::vector<SuiteWorld> worlds =
+        generate_suite(o.first_seed, o.last_seed, o.out, WorldSuiteOptions{}, err);
+    out << "world suite: wrote " << worlds.size() << " worlds into " << o.out.string()
+        << " (suite.json lists them)\n";
     return 0;
   }
   if (o.command == "world") {

@@ -40,6 +40,22 @@ Pose2 parse_pose(const std::string& flag, const std::string& value) {
   return {v[0], v[1], v[2]};
 }
 
+namespace {
+
+// "FIRST-LAST" or "SEED" (seeds >= 0) into o.first_seed, o.last_seed.
+void parse_seed_range(const std::string& flag, const std::string& value, CliOptions& o) {
+  const std::size_t dash = value.find('-');
+  const std::string first = value.substr(0, dash);
+  const std::string last = dash == std::string::npos ? first : value.substr(dash + 1);
+  o.first_seed = static_cast<std::uint64_t>(parse_int(flag, first, 0));
+  o.last_seed = static_cast<std::uint64_t>(parse_int(flag, last, 0));
+  if (o.last_seed < o.first_seed) {
+    throw UsageError(flag + ": expected FIRST-LAST with FIRST <= LAST, got '" + value + "'");
+  }
+}
+
+}  // namespace
+
 CliOptions parse_cli(std::span<const std::string> args) {
   CliOptions o;
   if (args.empty())
@@ -54,9 +70,12 @@ CliOptions parse_cli(std::span<const std::string> args) {
   }
   std::size_t first_flag = 1;
   if (o.command == "world") {
-    if (args.size() < 2 || args[1] != "generate") {
-      throw UsageError("world: expected 'world generate --spec FILE --out DIR'");
+    if (args.size() < 2 || (args[1] != "generate" && args[1] != "suite")) {
+      throw UsageError(
+          "world: expected 'world generate --spec FILE --out DIR' or 'world suite --seeds A-B "
+          "--out DIR'");
     }
+    o.world_action = args[1];
     first_flag = 2;
   }
   for (std::size_t i = first_flag; i < args.size(); ++i) {
@@ -73,6 +92,8 @@ CliOptions parse_cli(std::span<const std::string> args) {
       o.spec = value;
     } else if (flag == "--out" && o.command == "world") {
       o.out = value;
+    } else if (flag == "--seeds" && o.world_action == "suite") {
+      parse_seed_range(flag, value, o);
     } else if (flag == "--start") {
       o.start = parse_pose(flag, value);
     } else if (flag == "--db") {
@@ -97,8 +118,11 @@ CliOptions parse_cli(std::span<const std::string> args) {
       throw UsageError("unknown flag '" + flag + "'; see --help");
     }
   }
-  if (o.command == "world" && (o.spec.empty() || o.out.empty())) {
+  if (o.world_action == "generate" && (o.spec.empty() || o.out.empty())) {
     throw UsageError("world generate: --spec FILE and --out DIR are required");
+  }
+  if (o.world_action == "suite" && (o.out.empty() || o.last_seed < o.first_seed)) {
+    throw UsageError("world suite: --seeds FIRST-LAST and --out DIR are required");
   }
   if (o.command == "query" && o.objects.empty()) {
     throw UsageError("query: at least one --object is required");
@@ -121,6 +145,9 @@ Usage:
                  clusters for each phrase (paper eqs. 3-4) without moving
   vlpg-nav world generate --spec FILE --out DIR  rasterize a world geometry spec (house.json)
                  into a world folder (map.yaml, map.pgm, objects.json)
+  vlpg-nav world suite --seeds FIRST-LAST --out DIR  generate furnished floor plans, one per
+                 seed (seeds < 1000 train, >= 1000 are held out), each as DIR/gen_<seed>/house.json
+                 rasterized into its world folder, and DIR/suite.json (docs/evaluation.md)
   vlpg-nav --help | --version
 
 Flags:

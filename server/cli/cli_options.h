@@ -1,6 +1,7 @@
 #ifndef VLPG_SERVER_CLI_CLI_OPTIONS_H_
 #define VLPG_SERVER_CLI_CLI_OPTIONS_H_
 
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <span>
@@ -23,11 +24,14 @@ struct CliOptions {
   std::string command;  // demo | explore | survey | query | world | help | version.
   // World folder; the default world ships with the service (relative to the repository).
   std::filesystem::path world = "server/worlds/two_bedroom_house";
-  std::filesystem::path spec;            // world generate: the geometry spec (house.json).
-  std::filesystem::path out;             // world generate: the world folder to write.
-  std::filesystem::path db = "vlpg.db";  // SQLite file holding the graph.
-  std::vector<std::string> objects;      // Object phrases to query.
-  int top_k = 20;                        // Nodes kept after scoring.
+  std::string world_action;      // world: "generate" or "suite".
+  std::filesystem::path spec;    // world generate: the geometry spec (house.json).
+  std::filesystem::path out;     // world generate / suite: the folder to write.
+  std::uint64_t first_seed = 0;  // world suite --seeds FIRST-LAST.
+  std::uint64_t last_seed = 0;
+  std::filesystem::path db = "vlpg.db";                 // SQLite file holding the graph.
+  std::vector<std::string> objects;                     // Object phrases to query.
+  int top_k = 20;                                       // Nodes kept after scoring.
   double novelty_eps = PoseGraphOptions{}.novelty_eps;  // Paper eq. 2 threshold.
   double spacing_m = 0.35;                              // Survey lattice spacing, metres.
   double fov_range_m = 4.0;                             // Camera range for FOVs.

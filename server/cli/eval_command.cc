@@ -15,12 +15,17 @@
 
 #include "core/eval/eval_statistics.h"
 #include "core/eval/ground_truth.h"
+#include "core/eval/object_findability.h"
+#include "core/sim/column_camera.h"
 #include "core/sim/object_match.h"
+#include "core/sim/reachable_cells.h"
 #include "core/sim/sim_encoder.h"
 #include "db/graph_store.h"
 #include "server/cli/cli_options.h"
 #include "server/cli/eval_output.h"
+#include "server/cli/eval_suite.h"
 #include "server/cli/explore_command.h"
+#include "server/cli/shell_quote.h"
 #include "server/world/world_json.h"
 
 namespace vlpg::server {
@@ -54,6 +59,28 @@ std::vector<std::string> objects_of(const EvalCommandOptions& o, const World& wo
   }
   for (const char* name : kPaperObjects) {
     if (!objects_named_by(world.objects, name).empty()) objects.emplace_back(name);
+  }
+  return objects;
+}
+
+// The objects of objects_of() that some pose the robot can reach from 'start' sees; the others
+// go to 'unfindable' as "<object>: <reason>".
+std::vector<std::string> findable_objects(const EvalCommandOptions& o, const World& world,
+                                          const Pose2& start,
+                                          std::vector<std::string>& unfindable) {
+  const ColumnCamera camera(world, o.runner.robot.camera);
+  const std::vector<std::uint8_t> reachable =
+      reachable_cells(world.map, start, o.runner.robot.limits.radius_m);
+  FindabilityOptions findability;
+  findability.min_visible_columns = o.runner.ground_truth.min_visible_columns;
+  std::vector<std::string> objects;
+  for (const std::string& object : objects_of(o, world)) {
+    const auto reason = unfindable_reason(world, camera, object, reachable, findability);
+    if (reason) {
+      unfindable.push_back(object + ": " + *reason);
+    } else {
+      objects.push_back(object);
+    }
   }
   return objects;
 }
@@ -111,6 +138,11 @@ std::string eval_usage() {
   --jobs J               worker threads (default: the machine's cores)
   --start x,y,theta      nominal start (default as vlpg-nav explore)
   --figures N            per-episode figures written at most (default 40)
+  --suite DIR            a world suite (vlpg-nav world suite): every world of the split with its
+                         queries and start, each into <out>/<world>, and <out>/suite.md + suite.png
+                         (SAE per method over worlds, per object size and height class)
+  --split S              held_out (default, seeds >= 1000), training (seeds < 1000) or all
+  --max-worlds N         the first N worlds of the split (default 0: all)
 )";
 }
 
@@ -155,6 +187,15 @@ EvalCommandOptions parse_eval_options(std::span<const std::string> args) {
       o.jobs = parse_int(flag, value, 0);
     } else if (flag == "--start") {
       o.start = parse_pose(flag, value);
+    } else if (flag == "--suite") {
+      o.suite = value;
+    } else if (flag == "--split") {
+      if (value != "held_out" && value != "training" && value != "all") {
+        throw UsageError("eval --split: expected held_out, training or all, got '" + value + "'");
+      }
+      o.split = value;
+    } else if (flag == "--max-worlds") {
+      o.max_worlds = parse_int(flag, value, 0);
     } else if (flag == "--figures") {
       o.max_episode_figures = parse_int(flag, value, 0);
     } else {
@@ -163,6 +204,9 @@ EvalCommandOptions parse_eval_options(std::span<const std::string> args) {
   }
   if (o.methods.empty()) throw UsageError("eval --methods: no method given");
   if (o.perturbations.empty()) throw UsageError("eval --perturbations: none given");
+  if (!o.suite.empty() && !o.db.empty()) {
+    throw UsageError("eval --db: not with --suite (each world keeps <out>/<world>/graph.sqlite)");
+  }
   if (o.db.empty()) o.db = o.out / "graph.sqlite";
   return o;
 }
@@ -176,7 +220,8 @@ std::vector<EpisodeRecord> run_eval(const EvalCommandOptions& o, std::ostream& p
   const EpisodeRunner runner(world, world_site_name(o.world), graph, encoder, start, o.runner);
 
   std::vector<EpisodeSpec> specs;
-  for (const std::string& object : objects_of(o, world)) {
+  std::vector<std::string> unfindable;
+  for (const std::string& object : findable_objects(o, world, start, unfindable)) {
     for (Perturbation p : o.perturbations) {
       for (int k = 0; k < o.episodes; ++k) {
         for (EvalMethod m : o.methods) {
@@ -231,6 +276,7 @@ std::vector<EpisodeRecord> run_eval(const EvalCommandOptions& o, std::ostream& p
   for (std::thread& t : threads) t.join();
   progress << "\n";
   for (const std::string& s : skipped) progress << "eval: skipped " << s << "\n";
+  for (const std::string& s : unfindable) progress << "eval: skipped object " << s << "\n";
 
   std::vector<EpisodeRecord> out;
   for (std::optional<EpisodeRecord>& r : records) {
@@ -239,6 +285,7 @@ std::vector<EpisodeRecord> run_eval(const EvalCommandOptions& o, std::ostream& p
   EvalReportOptions report;
   report.max_episode_figures = o.max_episode_figures;
   if (!o.command_line.empty()) report.commands.push_back(o.command_line);
+  report.skipped_objects = unfindable;
   write_eval_report(out, world, o.out, report);
   for (const EvalSummary& s : summarize_by_method(out)) {
     progress << "eval: " << std::left << std::setw(18) << s.method << " SAE " << std::fixed
@@ -255,9 +302,12 @@ int run_eval_cli(std::span<const std::string> args, std::ostream& out, std::ostr
     return 0;
   }
   EvalCommandOptions options = parse_eval_options(args);
-  options.command_line = "vlpg-nav eval";
-  for (const std::string& a : args) options.command_line += " " + a;
-  run_eval(options, err);
+  options.command_line = shell_command_line("vlpg-nav eval", args);
+  if (!options.suite.empty()) {
+    run_eval_suite(options, err);
+  } else {
+    run_eval(options, err);
+  }
   return 0;
 }
 

@@ -35,7 +35,12 @@ struct EvalCommandOptions {
   std::optional<Pose2> start;    // Nominal start; default as `vlpg-nav explore`.
   int max_episode_figures = 40;  // Per-episode PNGs written at most.
   EpisodeRunnerOptions runner;   // Everything the episodes are run with.
-  std::string command_line;      // How the run was started, for the report.
+  // A world suite (`vlpg-nav world suite`): every world of 'split' ("held_out", "training" or
+  // "all"), at most 'max_worlds' (0: all), with its queries and start, instead of 'world'.
+  std::filesystem::path suite;
+  std::string split = "held_out";
+  int max_worlds = 0;
+  std::string command_line;  // How the run was started, for the report.
 };
 
 // Parses the eval flags ('args' after "eval"); throws UsageError (server/cli/cli_options.h).

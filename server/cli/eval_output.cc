@@ -34,7 +34,7 @@ EvalReportFiles write_eval_report(const std::vector<EpisodeRecord>& records, con
   files.figures = std::move(figures.files);
   files.report = out_dir / "report.md";
   std::ofstream out(files.report, std::ios::trunc);
-  out << eval_report_markdown(records, options.commands, figures.grids);
+  out << eval_report_markdown(records, options.commands, figures.grids, options.skipped_objects);
   out.flush();
   if (!out) throw EvalFileError(files.report, 0, "(file)", "could not be written");
   return files;

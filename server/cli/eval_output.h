@@ -14,7 +14,9 @@ namespace vlpg::server {
 
 struct EvalReportOptions {
   std::vector<std::string> commands;  // Command lines that produced (or regenerate) the report.
-  bool write_jsonl = true;            // Off when regenerating from an existing episodes.jsonl.
+  // Objects not evaluated, each "<object>: <why>" (no reachable pose sees them).
+  std::vector<std::string> skipped_objects;
+  bool write_jsonl = true;  // Off when regenerating from an existing episodes.jsonl.
   EpisodeJsonOptions jsonl;
   int max_grid_tiles = 12;       // Tiles of figures/<method>.png, one per object, >= 1.
   int max_episode_figures = 20;  // figures/<method>_<object>_<perturbation>_<seed>.png, >= 0.

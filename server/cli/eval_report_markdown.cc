@@ -50,8 +50,14 @@ std::string report_header(const std::vector<EpisodeRecord>& records,
 
 std::string eval_report_markdown(const std::vector<EpisodeRecord>& records,
                                  const std::vector<std::string>& commands,
-                                 const std::vector<std::string>& grid_figures) {
+                                 const std::vector<std::string>& grid_figures,
+                                 const std::vector<std::string>& skipped_objects) {
   std::string md = report_header(records, commands);
+  if (!skipped_objects.empty()) {
+    md += "Objects not evaluated (no pose the robot can reach sees them):\n\n";
+    for (const std::string& s : skipped_objects) md += "- " + s + "\n";
+    md += "\n";
+  }
   md += "## Summary per method\n\n" + summary_table(records) + "\n";
   md +=
       "## Table I: pixel error of the bounding box centre (px)\n\n"
