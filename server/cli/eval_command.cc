@@ -63,11 +63,11 @@ std::vector<std::string> objects_of(const EvalCommandOptions& o, const World& wo
   return objects;
 }
 
-// The objects of objects_of() that some pose the robot can reach from 'start' sees; the others
-// go to 'unfindable' as "<object>: <reason>".
-std::vector<std::string> findable_objects(const EvalCommandOptions& o, const World& world,
-                                          const Pose2& start,
-                                          std::vector<std::string>& unfindable) {
+}  // namespace
+
+std::vector<std::string> evaluable_objects(const EvalCommandOptions& o, const World& world,
+                                           const Pose2& start,
+                                           std::vector<std::string>& unfindable) {
   const ColumnCamera camera(world, o.runner.robot.camera);
   const std::vector<std::uint8_t> reachable =
       reachable_cells(world.map, start, o.runner.robot.limits.radius_m);
@@ -84,6 +84,8 @@ std::vector<std::string> findable_objects(const EvalCommandOptions& o, const Wor
   }
   return objects;
 }
+
+namespace {
 
 // The VLPG of the world in 'db', explored first when the file holds none.
 PoseGraph load_or_explore(const EvalCommandOptions& o, const SimEncoder& encoder,
@@ -221,7 +223,7 @@ std::vector<EpisodeRecord> run_eval(const EvalCommandOptions& o, std::ostream& p
 
   std::vector<EpisodeSpec> specs;
   std::vector<std::string> unfindable;
-  for (const std::string& object : findable_objects(o, world, start, unfindable)) {
+  for (const std::string& object : evaluable_objects(o, world, start, unfindable)) {
     for (Perturbation p : o.perturbations) {
       for (int k = 0; k < o.episodes; ++k) {
         for (EvalMethod m : o.methods) {

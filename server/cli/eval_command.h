@@ -13,6 +13,7 @@
 #include "core/eval/episode_runner.h"
 #include "core/eval/eval_method.h"
 #include "core/eval/scenario.h"
+#include "core/sim/world.h"
 
 namespace vlpg::server {
 
@@ -46,6 +47,14 @@ struct EvalCommandOptions {
 // Parses the eval flags ('args' after "eval"); throws UsageError (server/cli/cli_options.h).
 EvalCommandOptions parse_eval_options(std::span<const std::string> args);
 std::string eval_usage();
+
+// The objects an evaluation of 'world' asks for ('options.objects', else the paper's objects the
+// world holds, or all its categories) that some pose the robot can reach from 'start' sees
+// (object_findability.h, with the robot's camera and the ground truth's column count); the
+// others are appended to 'unfindable' as "<object>: <reason>" and not run.
+std::vector<std::string> evaluable_objects(const EvalCommandOptions& options, const World& world,
+                                           const Pose2& start,
+                                           std::vector<std::string>& unfindable);
 
 // Runs every (method, object, perturbation, seed) episode on 'options.jobs' threads, showing
 // progress on 'progress', and writes the report. Returns the records in a fixed order.
