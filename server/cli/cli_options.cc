@@ -52,6 +52,7 @@ void parse_seed_range(const std::string& flag, const std::string& value, CliOpti
   if (o.last_seed < o.first_seed) {
     throw UsageError(flag + ": expected FIRST-LAST with FIRST <= LAST, got '" + value + "'");
   }
+  o.seeds_given = true;
 }
 
 }  // namespace
@@ -121,7 +122,7 @@ CliOptions parse_cli(std::span<const std::string> args) {
   if (o.world_action == "generate" && (o.spec.empty() || o.out.empty())) {
     throw UsageError("world generate: --spec FILE and --out DIR are required");
   }
-  if (o.world_action == "suite" && (o.out.empty() || o.last_seed < o.first_seed)) {
+  if (o.world_action == "suite" && (o.out.empty() || !o.seeds_given)) {
     throw UsageError("world suite: --seeds FIRST-LAST and --out DIR are required");
   }
   if (o.command == "query" && o.objects.empty()) {

@@ -29,6 +29,7 @@ struct CliOptions {
   std::filesystem::path out;     // world generate / suite: the folder to write.
   std::uint64_t first_seed = 0;  // world suite --seeds FIRST-LAST.
   std::uint64_t last_seed = 0;
+  bool seeds_given = false;                             // world suite: --seeds was passed.
   std::filesystem::path db = "vlpg.db";                 // SQLite file holding the graph.
   std::vector<std::string> objects;                     // Object phrases to query.
   int top_k = 20;                                       // Nodes kept after scoring.

@@ -98,6 +98,38 @@ TEST_F(CliTest, WorldGenerateReproducesTheShippedHouse) {
   EXPECT_EQ(run_cli("world generate --spec " + house + "/house.json", true).exit_code, 2);
 }
 
+TEST_F(CliTest, WorldSuiteWritesEachSpecItsWorldAndTheManifest) {
+  const std::string out = (dir_ / "suite").string();
+  const CliRun r = run_cli("world suite --seeds 998-1001 --out " + out, true);
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_NE(r.out.find("gen_0999 (training)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("gen_1000 (held-out)"), std::string::npos) << r.out;
+  for (const char* world : {"gen_0998", "gen_0999", "gen_1000", "gen_1001"}) {
+    for (const char* file : {"house.json", "objects.json", "map.yaml", "map.pgm"}) {
+      EXPECT_TRUE(std::filesystem::exists(dir_ / "suite" / world / file)) << world << "/" << file;
+    }
+  }
+  // Each world is what `world generate` makes of its spec.
+  const std::string again = (dir_ / "again").string();
+  ASSERT_EQ(run_cli("world generate --spec " + out + "/gen_1001/house.json --out " + again, true)
+                .exit_code,
+            0);
+  for (const char* file : {"map.pgm", "map.yaml"}) {
+    std::ifstream a(out + "/gen_1001/" + file, std::ios::binary);
+    std::ifstream b(again + "/" + file, std::ios::binary);
+    const std::string sa((std::istreambuf_iterator<char>(a)), std::istreambuf_iterator<char>());
+    const std::string sb((std::istreambuf_iterator<char>(b)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(sa, sb) << file;
+  }
+  const nlohmann::json suite = nlohmann::json::parse(std::ifstream(dir_ / "suite" / "suite.json"));
+  ASSERT_EQ(suite["worlds"].size(), 4u);
+  EXPECT_EQ(suite["worlds"][1]["split"], "training");
+  EXPECT_EQ(suite["worlds"][2]["split"], "held_out");
+  EXPECT_EQ(run_cli("world suite --out " + out, true).exit_code, 2);
+  EXPECT_EQ(run_cli("world suite --seeds 5-4 --out " + out, true).exit_code, 2);
+  EXPECT_EQ(run_cli("world suite --seeds 1-x --out " + out, true).exit_code, 2);
+}
+
 TEST_F(CliTest, BadUsageIsExitCodeTwoWithTheFlagNamed) {
   CliRun r = run_cli("query --world " + world() + " --db " + db(), true);
   EXPECT_EQ(r.exit_code, 2);

@@ -81,6 +81,55 @@ TEST_F(EvalCommandTest, RefusesAGraphWithoutAFinishedExploration) {
   EXPECT_FALSE(std::filesystem::exists(dir_ / "out" / "report.md"));
 }
 
+// The words bash reads from 'line' after its first, one per line.
+std::string words_after_program(const std::string& line) {
+  const std::string script = "printf '%s\\n' " + line.substr(line.find(' ') + 1);
+  std::string quoted(1, '\'');
+  for (const char c : script) {
+    if (c == '\'') {
+      quoted.append("'\\''");
+    } else {
+      quoted.push_back(c);
+    }
+  }
+  quoted.push_back('\'');
+  FILE* pipe = popen(("bash -c " + quoted).c_str(), "r");
+  std::string out;
+  std::array<char, 256> buffer{};
+  while (pipe != nullptr && fgets(buffer.data(), buffer.size(), pipe) != nullptr) {
+    out += buffer.data();
+  }
+  if (pipe != nullptr) pclose(pipe);
+  return out;
+}
+
+TEST_F(EvalCommandTest, ASuiteRunAveragesOverWorldsAndRecordsAPasteableCommand) {
+  const std::string suite = (dir_ / "suite").string();
+  ASSERT_EQ(run_cli("world suite --seeds 1000-1000 --out " + suite).exit_code, 0);
+  const std::filesystem::path out = dir_ / "suite report";  // A space to quote.
+  const CliRun r = run_cli("eval --suite " + suite + " --out '" + out.string() +
+                           "' --methods vlpg --perturbations nominal --episodes 1 --jobs 2 "
+                           "--figures 0");
+  ASSERT_EQ(r.exit_code, 0) << r.out;
+  EXPECT_NE(r.out.find("eval --suite: gen_1000 (8 objects)"), std::string::npos) << r.out;
+  const std::string md = read_file(out / "suite.md");
+  EXPECT_NE(md.find("| VLPG (Baseline 2) | 1 | 8 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("## SAE per object size"), std::string::npos);
+  EXPECT_NE(md.find("## SAE per object height"), std::string::npos);
+  EXPECT_NE(md.find("| gen_1000 |"), std::string::npos);
+  EXPECT_GT(std::filesystem::file_size(out / "suite.png"), 1000u);
+  EXPECT_TRUE(std::filesystem::exists(out / "gen_1000" / "report.md"));
+  // The recorded command pastes into a shell: bash reads the same words back.
+  const std::size_t begin = md.find("```\n") + 4;
+  const std::string line = md.substr(begin, md.find('\n', begin) - begin);
+  EXPECT_EQ(line.rfind("vlpg-nav eval --suite ", 0), 0u) << line;
+  std::string expected_word = out.string();
+  expected_word.push_back('\n');
+  EXPECT_NE(words_after_program(line).find(expected_word), std::string::npos) << line;
+  EXPECT_EQ(run_cli("eval --suite " + suite + " --db x.sqlite").exit_code, 2);
+  EXPECT_EQ(run_cli("eval --suite " + suite + " --split tuning").exit_code, 2);
+}
+
 TEST_F(EvalCommandTest, BadFlagsAreUsageErrors) {
   EXPECT_EQ(run_cli("eval --methods teleport").exit_code, 2);
   EXPECT_EQ(run_cli("eval --perturbations earthquake").exit_code, 2);
