@@ -50,8 +50,21 @@ bool takes_value(const std::string& command, const std::string& flag) {
   static constexpr std::array<std::string_view, 10> kCommon = {
       "--world", "--start",   "--db",          "--object",      "--k",
       "--eps",   "--spacing", "--cluster-eps", "--min-samples", "--range"};
-  if (flag == "--spec" || flag == "--out") return command == "world";
+  if (flag == "--spec" || flag == "--out" || flag == "--seeds") return command == "world";
   return std::find(kCommon.begin(), kCommon.end(), flag) != kCommon.end();
+}
+
+// "FIRST-LAST" or "SEED" (seeds >= 0) into o.first_seed, o.last_seed.
+void parse_seed_range(const std::string& flag, const std::string& value, CliOptions& o) {
+  const std::size_t dash = value.find('-');
+  const std::string first = value.substr(0, dash);
+  const std::string last = dash == std::string::npos ? first : value.substr(dash + 1);
+  o.first_seed = static_cast<std::uint64_t>(parse_int(flag, first, 0));
+  o.last_seed = static_cast<std::uint64_t>(parse_int(flag, last, 0));
+  if (o.last_seed < o.first_seed) {
+    throw UsageError(flag + ": expected FIRST-LAST with FIRST <= LAST, got '" + value + "'");
+  }
+  o.seeds_given = true;
 }
 
 }  // namespace
@@ -69,9 +82,12 @@ CliOptions parse_cli(std::span<const std::string> args) {
   }
   std::size_t first_flag = 1;
   if (o.command == "world") {
-    if (args.size() < 2 || args[1] != "generate") {
-      throw UsageError("world: expected 'world generate --spec FILE --out DIR'");
+    if (args.size() < 2 || (args[1] != "generate" && args[1] != "suite")) {
+      throw UsageError(
+          "world: expected 'world generate --spec FILE --out DIR' or 'world suite --seeds A-B "
+          "--out DIR'");
     }
+    o.world_action = args[1];
     first_flag = 2;
   }
   for (std::size_t i = first_flag; i < args.size(); ++i) {
@@ -89,6 +105,8 @@ CliOptions parse_cli(std::span<const std::string> args) {
       o.spec = value;
     } else if (flag == "--out" && o.command == "world") {
       o.out = value;
+    } else if (flag == "--seeds" && o.world_action == "suite") {
+      parse_seed_range(flag, value, o);
     } else if (flag == "--start") {
       o.start = parse_pose(flag, value);
     } else if (flag == "--db") {
@@ -113,8 +131,11 @@ CliOptions parse_cli(std::span<const std::string> args) {
       throw UsageError("unknown flag " + flag + "; see --help");
     }
   }
-  if (o.command == "world" && (o.spec.empty() || o.out.empty())) {
+  if (o.world_action == "generate" && (o.spec.empty() || o.out.empty())) {
     throw UsageError("world generate: --spec FILE and --out DIR are required");
+  }
+  if (o.world_action == "suite" && (o.out.empty() || !o.seeds_given)) {
+    throw UsageError("world suite: --seeds FIRST-LAST and --out DIR are required");
   }
   if (o.command == "query" && o.objects.empty()) {
     throw UsageError("query: at least one --object is required");
@@ -145,6 +166,9 @@ Commands:
                  process on the robot link (sim-robot --help)
   vlpg-nav world generate --spec FILE --out DIR  rasterize a world geometry spec (house.json)
                  into a world folder (map.yaml, map.pgm, objects.json)
+  vlpg-nav world suite --seeds FIRST-LAST --out DIR  generate furnished floor plans, one per
+                 seed (seeds < 1000 train, >= 1000 are held out), each as DIR/gen_<seed>/house.json
+                 rasterized into its world folder, and DIR/suite.json (docs/world_suite.md)
   vlpg-nav --help | --version
 
 Flags of demo, explore, survey and query:

@@ -1,6 +1,7 @@
 #ifndef VLPG_SERVER_CLI_CLI_OPTIONS_H_
 #define VLPG_SERVER_CLI_CLI_OPTIONS_H_
 
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <span>
@@ -24,8 +25,12 @@ struct CliOptions {
   std::string command;  // demo | explore | survey | query | world | help | version.
   // World folder; the default world ships with the executable (install_paths.h).
   std::filesystem::path world = default_world_dir();
-  std::filesystem::path spec;                 // world generate: the geometry spec (house.json).
-  std::filesystem::path out;                  // world generate: the world folder to write.
+  std::string world_action;      // world: "generate" or "suite".
+  std::filesystem::path spec;    // world generate: the geometry spec (house.json).
+  std::filesystem::path out;     // world generate / suite: the folder to write.
+  std::uint64_t first_seed = 0;  // world suite --seeds FIRST-LAST.
+  std::uint64_t last_seed = 0;
+  bool seeds_given = false;                   // world suite: --seeds was passed.
   std::filesystem::path db = kDefaultDbFile;  // SQLite file holding the graph.
   std::vector<std::string> objects;           // Object phrases to query.
   int top_k = 20;                             // Nodes kept after scoring.
