@@ -33,4 +33,10 @@ std::optional<cv::Mat> Ros2RobotDriver::take_frame() {
   return frame->bgr;
 }
 
+std::optional<cv::Mat> Ros2RobotDriver::latest_frame() {
+  const std::optional<CameraFrame> frame = robot_.latest_frame();
+  if (!frame || frame->bgr.empty()) return std::nullopt;
+  return frame->bgr;
+}
+
 }  // namespace vlpg::server::robot::ros2

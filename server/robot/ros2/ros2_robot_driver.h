@@ -30,6 +30,7 @@ class Ros2RobotDriver final : public RobotDriver {
   bool cycle() override;
   void interrupt() override { link_.interrupt(); }
   std::optional<cv::Mat> take_frame() override;
+  std::optional<cv::Mat> latest_frame() override;
   std::optional<Pose2> true_pose() const override { return std::nullopt; }
   std::optional<GraphView> graph_view(std::uint64_t) override { return std::nullopt; }
 
