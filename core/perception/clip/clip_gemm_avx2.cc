@@ -65,21 +65,8 @@ VLPG_TARGET_AVX2 void tile_rows(const GemmTile& t) {
   }
 }
 
-VLPG_TARGET_AVX2 void avx2_tile(const GemmTile& t) {
-  switch (t.rows) {
-    case 1:
-      return tile_rows<1>(t);
-    case 2:
-      return tile_rows<2>(t);
-    case 3:
-      return tile_rows<3>(t);
-    case 4:
-      return tile_rows<4>(t);
-    case 5:
-      return tile_rows<5>(t);
-    default:
-      return tile_rows<6>(t);
-  }
+void avx2_tile(const GemmTile& t) {
+  with_rows<kMaxRows>(t.rows, [&]<int kRows>() { tile_rows<kRows>(t); });
 }
 
 }  // namespace

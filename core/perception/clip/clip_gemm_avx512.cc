@@ -50,33 +50,8 @@ VLPG_TARGET_AVX512 void tile_rows(const GemmTile& t) {
   }
 }
 
-VLPG_TARGET_AVX512 void avx512_tile(const GemmTile& t) {
-  switch (t.rows) {
-    case 1:
-      return tile_rows<1>(t);
-    case 2:
-      return tile_rows<2>(t);
-    case 3:
-      return tile_rows<3>(t);
-    case 4:
-      return tile_rows<4>(t);
-    case 5:
-      return tile_rows<5>(t);
-    case 6:
-      return tile_rows<6>(t);
-    case 7:
-      return tile_rows<7>(t);
-    case 8:
-      return tile_rows<8>(t);
-    case 9:
-      return tile_rows<9>(t);
-    case 10:
-      return tile_rows<10>(t);
-    case 11:
-      return tile_rows<11>(t);
-    default:
-      return tile_rows<12>(t);
-  }
+void avx512_tile(const GemmTile& t) {
+  with_rows<kMaxRows>(t.rows, [&]<int kRows>() { tile_rows<kRows>(t); });
 }
 
 }  // namespace

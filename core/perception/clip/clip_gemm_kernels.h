@@ -2,6 +2,7 @@
 #define VLPG_CORE_PERCEPTION_CLIP_CLIP_GEMM_KERNELS_H_
 
 #include <cstddef>
+#include <utility>
 
 #include "core/graph/simd_level.h"
 
@@ -35,6 +36,16 @@ struct GemmKernel {
   GemmTileKernel tile = nullptr;
   int max_rows = 0;
 };
+
+// Calls fn.template operator()<R>() with R == rows, for 1 <= rows <= kMaxRows: the tiles are
+// compiled once per row count, so that the accumulators live in registers.
+template <int kMaxRows, typename Fn>
+inline void with_rows(int rows, Fn&& fn) {
+  [&]<int... R>(std::integer_sequence<int, R...>) {
+    (void)((rows == R + 1 ? (fn.template operator()<R + 1>(), true) : false) || ...);
+  }
+  (std::make_integer_sequence<int, kMaxRows>{});
+}
 
 // The kernel of 'level' (not kAuto); the caller checked simd_level_supported(level).
 GemmKernel gemm_kernel(SimdLevel level);
