@@ -7,40 +7,20 @@
 #include "core/eval/ground_truth.h"
 #include "core/geometry/angle.h"
 #include "core/sim/reachable_cells.h"
-#include "core/sim/world_rasterizer.h"
+#include "tests/core/sim/closet_room.h"
 
 namespace vlpg {
 namespace {
 
-ObjectBox box(const std::string& category, double x, double y, double w, double z_min,
-              double z_max) {
-  ObjectBox b;
-  b.name = category;
-  b.category = category;
-  b.pose = {x, y, 0.0};
-  b.width_m = w;
-  b.depth_m = w;
-  b.z_min = z_min;
-  b.z_max = z_max;
-  return b;
-}
-
-// A 6 x 4 m room with a closed 1 x 1 m closet in its north-east corner.
-World room_with(std::vector<ObjectBox> objects) {
-  WorldGeometry g;
-  g.name = "room";
-  g.walls = {{{0, 0}, {6, 0}, 0.2, 2.5}, {{6, 0}, {6, 4}, 0.2, 2.5}, {{6, 4}, {0, 4}, 0.2, 2.5},
-             {{0, 4}, {0, 0}, 0.2, 2.5}, {{5, 4}, {5, 3}, 0.1, 2.5}, {{5, 3}, {6, 3}, 0.1, 2.5}};
-  g.objects = std::move(objects);
-  return rasterize_world(g, {});
-}
+using testing::closet_room;
+constexpr auto box = testing::square_box;
 
 struct Fixture {
   World world;
   ColumnCamera camera;
   std::vector<std::uint8_t> reachable;
   explicit Fixture(std::vector<ObjectBox> objects)
-      : world(room_with(std::move(objects))),
+      : world(closet_room(std::move(objects))),
         camera(world, CameraOptions{}),
         reachable(reachable_cells(world.map, {1.0, 1.0, 0.0}, 0.2)) {}
 };

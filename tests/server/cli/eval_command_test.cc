@@ -3,36 +3,20 @@
 
 #include <gtest/gtest.h>
 
-#include "core/sim/world_rasterizer.h"
 #include "server/cli/eval_report_markdown.h"
+#include "tests/core/sim/closet_room.h"
 
 namespace vlpg::server {
 namespace {
 
-ObjectBox box(const std::string& category, double x, double y, double w, double z_min,
-              double z_max) {
-  ObjectBox b;
-  b.name = category + "_1";
-  b.category = category;
-  b.pose = {x, y, 0.0};
-  b.width_m = w;
-  b.depth_m = w;
-  b.z_min = z_min;
-  b.z_max = z_max;
-  return b;
-}
+constexpr auto box = testing::square_box;
 
-// A 6 x 4 m room with a closed closet (x > 5, y > 3) holding a vacuum cleaner, a sofa in the
-// open and a smoke detector on the ceiling above what the 0.6 m camera sees within 4 m.
+// A sofa in the open, a vacuum cleaner in the closed closet and a smoke detector on the ceiling
+// above what the 0.6 m camera sees within 4 m.
 World world() {
-  WorldGeometry g;
-  g.name = "room";
-  g.walls = {{{0, 0}, {6, 0}, 0.2, 2.5}, {{6, 0}, {6, 4}, 0.2, 2.5}, {{6, 4}, {0, 4}, 0.2, 2.5},
-             {{0, 4}, {0, 0}, 0.2, 2.5}, {{5, 4}, {5, 3}, 0.1, 2.5}, {{5, 3}, {6, 3}, 0.1, 2.5}};
-  g.objects = {box("sofa", 3.0, 0.6, 0.8, 0.0, 0.85),
-               box("vacuum cleaner", 5.5, 3.5, 0.3, 0.0, 1.1),
-               box("smoke detector", 3.0, 2.0, 0.15, 3.7, 3.75)};
-  return rasterize_world(g, {});
+  return testing::closet_room({box("sofa", 3.0, 0.6, 0.8, 0.0, 0.85),
+                               box("vacuum cleaner", 5.5, 3.5, 0.3, 0.0, 1.1),
+                               box("smoke detector", 3.0, 2.0, 0.15, 3.7, 3.75)});
 }
 
 TEST(EvalCommandObjectsTest, SkipsObjectsNoReachablePoseSeesWithTheReason) {
