@@ -7,6 +7,7 @@
 
 #include "core/geometry/pose2.h"
 #include "core/map/occupancy_grid.h"
+#include "core/perception/camera_frame.h"
 #include "core/perception/detection.h"
 #include "core/planning/unicycle_command.h"
 #include "core/planning/unicycle_state.h"
@@ -49,8 +50,11 @@ class Robot {
   // The occupancy map the robot navigates in, and a counter that changes whenever it does.
   virtual const OccupancyGrid& occupancy() const = 0;
   virtual std::uint64_t occupancy_version() const = 0;
-  // Runs the latest camera frame through the detector for 'object_phrase'.
+  // Runs the latest camera frame through the detector for 'object_phrase' (robots that send
+  // their own boxes, and the simulator).
   virtual RobotObservation observe(std::string_view object_phrase) = 0;
+  // The latest camera frame, or nullopt before the first one (or for a robot without a camera).
+  virtual std::optional<CameraFrame> latest_frame() const = 0;
   // cmd_vel robots: the velocity to hold until the next command.
   virtual void command_velocity(const UnicycleCommand& command) = 0;
   // goal_pose robots: starts navigating to 'goal' (replacing any goal) ...

@@ -5,6 +5,7 @@
 #include "core/geometry/angle.h"
 #include "core/options/option_checks.h"
 #include "core/sim/frame_renderer.h"
+#include "core/sim/sim_camera_view.h"
 
 namespace vlpg {
 
@@ -20,7 +21,7 @@ void SimulatedRobotOptions::validate() const {
 SimulatedRobot::SimulatedRobot(World world, const Pose2& start,
                                const SimulatedRobotOptions& options)
     : options_(validated(options)),
-      world_(std::make_unique<const World>(std::move(world))),
+      world_(std::make_shared<const World>(std::move(world))),
       camera_(std::make_unique<const ColumnCamera>(*world_, options.camera)),
       detector_(world_->objects, options.detector),
       robot_(world_->map, options.limits, options.robot, start),
@@ -42,6 +43,24 @@ RobotObservation SimulatedRobot::observe(std::string_view object_phrase) {
   observation.detection =
       detector_.detect_view(view(), *world_, object_phrase, options_.detector_seed + frames_++);
   return observation;
+}
+
+std::optional<CameraFrame> SimulatedRobot::latest_frame() const {
+  CameraFrame frame;
+  frame.sequence = static_cast<std::uint64_t>(clock_.ticks());
+  frame.stamp_s = clock_.now_s();
+  frame.camera_pose = state().pose;
+  auto privileged = std::make_shared<SimCameraView>();
+  privileged->world = world_;
+  if (options_.frame_pixels) {
+    std::vector<ColumnSpan> spans;
+    privileged->view = camera_->render_view(robot_.pose(), spans);
+    frame.bgr = vlpg::render_frame(privileged->view, spans, *world_);
+  } else {
+    privileged->view = camera_->render_view(robot_.pose());
+  }
+  frame.privileged = std::move(privileged);
+  return frame;
 }
 
 void SimulatedRobot::navigate_to(const Pose2& goal) {

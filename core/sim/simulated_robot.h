@@ -29,6 +29,9 @@ struct SimulatedRobotOptions {
   // estimate is the odometry plus (dx, dy, dtheta) in the map frame, component-wise. 0: none.
   Pose2 estimate_offset;
   std::uint64_t detector_seed = 11;  // Frame k is detected with seed detector_seed + k.
+  // latest_frame() paints the BGR image; off, its frames carry the privileged view only (all the
+  // simulated encoder and detector read), which spares the painting in evaluation.
+  bool frame_pixels = true;
 
   // Throws std::invalid_argument naming the first field (or nested field) out of range.
   void validate() const;
@@ -49,6 +52,9 @@ class SimulatedRobot final : public Robot {
   const OccupancyGrid& occupancy() const override { return world_->map; }
   std::uint64_t occupancy_version() const override { return 1; }
   RobotObservation observe(std::string_view object_phrase) override;
+  // The frame of the current control period (sequence: its tick), from the true pose, with its
+  // SimCameraView as the privileged view; the camera pose is the estimated pose.
+  std::optional<CameraFrame> latest_frame() const override;
   void command_velocity(const UnicycleCommand& command) override { command_ = command; }
   // Throws std::logic_error: the simulated robot has no navigation stack of its own.
   void navigate_to(const Pose2& goal) override;
@@ -68,7 +74,7 @@ class SimulatedRobot final : public Robot {
 
  private:
   SimulatedRobotOptions options_;
-  std::unique_ptr<const World> world_;  // On the heap: the camera keeps a reference.
+  std::shared_ptr<const World> world_;  // On the heap: the camera and frames keep it.
   std::unique_ptr<const ColumnCamera> camera_;
   SimDetector detector_;
   SimRobot robot_;

@@ -1,5 +1,7 @@
 #include "server/robot/remote_robot.h"
 
+#include "core/perception/image_decode.h"
+
 namespace vlpg::server::robot {
 
 RemoteRobot::RemoteRobot(RobotLink& link, const OccupancyGrid& fallback_map)
@@ -35,6 +37,24 @@ RobotObservation RemoteRobot::observe(std::string_view object_phrase) {
     return {report->stamp_s, report->camera_pose, report->detection};
   }
   return {now_s(), state().pose, std::nullopt};
+}
+
+std::optional<CameraFrame> RemoteRobot::latest_frame() const {
+  const std::shared_ptr<const Frame>& f = snapshot_.frame;
+  if (!f || snapshot_.frame_count == frame_count_) return frame_;
+  frame_count_ = snapshot_.frame_count;
+  const auto* data = reinterpret_cast<const unsigned char*>(f->jpeg.data());
+  try {
+    CameraFrame frame;
+    frame.bgr = decode_image({data, f->jpeg.size()});
+    frame.sequence = snapshot_.frame_count;
+    frame.stamp_s = f->stamp_s;
+    frame.camera_pose = state().pose;
+    frame_ = std::move(frame);
+  } catch (const ImageDecodeError&) {
+    // Keeps the last good frame; the next one may decode.
+  }
+  return frame_;
 }
 
 void RemoteRobot::command_velocity(const UnicycleCommand& command) {

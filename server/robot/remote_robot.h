@@ -31,6 +31,9 @@ class RemoteRobot final : public Robot {
   // The robot's latest detection report for 'object_phrase'; asks the robot to detect that
   // phrase (and reports nothing) when its reports are for another.
   RobotObservation observe(std::string_view object_phrase) override;
+  // The robot's newest JPEG frame, decoded once (the link carries no camera pose: the odometry
+  // pose of the snapshot stands in). A frame that does not decode leaves the last good one.
+  std::optional<CameraFrame> latest_frame() const override;
   void command_velocity(const UnicycleCommand& command) override;
   void navigate_to(const Pose2& goal) override;
   NavigationStatus navigation_status() const override;
@@ -44,6 +47,9 @@ class RemoteRobot final : public Robot {
   std::optional<std::string> target_;
   std::uint64_t goal_id_ = 0;
   bool stopped_ = false;  // A stop was sent and nothing moved the robot since.
+  // latest_frame()'s decoded frame and the snapshot frame count it was decoded from.
+  mutable std::optional<CameraFrame> frame_;
+  mutable std::uint64_t frame_count_ = 0;
 };
 
 }  // namespace vlpg::server::robot

@@ -4,6 +4,8 @@
 
 #include <memory>
 #include <mutex>
+#include <opencv2/imgcodecs.hpp>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -158,6 +160,32 @@ TEST_F(RemoteRobotTest, OneRobotAtATimeAndDisconnectsEndTheWait) {
   const auto idle_start = std::chrono::steady_clock::now();
   EXPECT_FALSE(idle.cycle());
   EXPECT_GE(std::chrono::steady_clock::now() - idle_start, std::chrono::milliseconds(190));
+}
+
+TEST_F(RemoteRobotTest, LatestFrameDecodesTheNewestJpegOnceAndKeepsItThroughBadOnes) {
+  RemoteRobot robot(link_, fallback_);
+  ASSERT_EQ(link_.attach(connection_, Hello{"r", 1, {false, true}}), 1u);
+  odometry(1.0, 0.5);
+  robot.refresh();
+  EXPECT_FALSE(robot.latest_frame().has_value());  // No frame yet.
+  std::vector<unsigned char> jpeg;
+  ASSERT_TRUE(cv::imencode(".jpg", cv::Mat(48, 64, CV_8UC3, cv::Scalar(10, 200, 30)), jpeg));
+  link_.receive(connection_.get(), Frame{0.9, std::string(jpeg.begin(), jpeg.end())});
+  robot.refresh();
+  const std::optional<CameraFrame> frame = robot.latest_frame();
+  ASSERT_TRUE(frame.has_value());
+  EXPECT_EQ(frame->bgr.cols, 64);
+  EXPECT_EQ(frame->bgr.rows, 48);
+  EXPECT_EQ(frame->bgr.type(), CV_8UC3);
+  EXPECT_EQ(frame->stamp_s, 0.9);
+  EXPECT_EQ(frame->camera_pose.x, 0.5);  // The snapshot's odometry pose.
+  EXPECT_EQ(frame->privileged, nullptr);
+  link_.receive(connection_.get(), Frame{1.1, "not a jpeg"});
+  robot.refresh();
+  const std::optional<CameraFrame> kept = robot.latest_frame();
+  ASSERT_TRUE(kept.has_value());
+  EXPECT_EQ(kept->sequence, frame->sequence);
+  EXPECT_EQ(kept->stamp_s, 0.9);
 }
 
 }  // namespace
