@@ -7,25 +7,15 @@
 #include <utility>
 
 #include "core/geometry/angle.h"
-#include "core/nav/rotation_shim.h"
+#include "core/geometry/pose2_format.h"
 #include "core/options/option_checks.h"
 #include "core/perception/query_prompt.h"
 #include "core/planning/centering/bbox_depth.h"
-#include "core/planning/global/planner_error.h"
-#include "core/planning/global/theta_star.h"
 #include "core/planning/local/progress_to_goal.h"
 #include "core/search/probability_map_snapshot.h"
 
 namespace vlpg {
 namespace {
-
-constexpr double kStuckProgressM = 0.25;  // A goal this much closer resets the stuck timer, m.
-
-std::string format_pose(const Pose2& p) {
-  char buffer[96];
-  std::snprintf(buffer, sizeof(buffer), "(%.2f, %.2f, %.0f deg)", p.x, p.y, rad_to_deg(p.theta));
-  return buffer;
-}
 
 // Where the local window of a cluster is centred: half the camera range in front of its best
 // viewpoint, where the cluster's views overlap (the object is in front of them, not at them).
@@ -44,7 +34,8 @@ MissionController::MissionController(MissionContext context, Robot& robot,
       object_(std::move(object_phrase)),
       options_(validated(options)),
       sink_(std::move(sink)),
-      camera_(options.camera) {
+      camera_(options.camera),
+      navigator_(robot, options_.navigation) {
   if (object_.empty()) throw std::invalid_argument("MissionController: empty object phrase");
   start_s_ = robot_.now_s();
 }
@@ -96,7 +87,7 @@ void MissionController::begin(std::vector<ViewpointCluster> clusters) {
   cluster_ = 0;
   result_.clusters_tried = 1;
   const ViewpointCluster& c = clusters_.front();
-  emit(MissionEventKind::kViewpoint, "initial viewpoint " + format_pose(c.best.pose) +
+  emit(MissionEventKind::kViewpoint, "initial viewpoint " + to_string(c.best.pose) +
                                          " from a cluster of " + std::to_string(c.members.size()) +
                                          " views");
   if (!drive_to(c.best.pose, "initial viewpoint")) handle_miss(robot_.state().pose);
@@ -122,7 +113,7 @@ bool MissionController::tick() {
   }
   switch (phase_) {
     case MissionPhase::kNavigate:
-      tick_navigate(state, seen);
+      tick_navigate(state);
       break;
     case MissionPhase::kLook:
       tick_look(seen);
@@ -136,48 +127,25 @@ bool MissionController::tick() {
   return !done();
 }
 
-void MissionController::tick_navigate(const UnicycleState& state, const RobotObservation& seen) {
-  (void)seen;
+void MissionController::tick_navigate(const UnicycleState& state) {
   if (options_.centering && confirmed() && robot_.capabilities().cmd_vel &&
       distance(state.pose, *goal_) <= options_.centering_engage_m) {
     enter_center();
     return;
   }
-  if (!robot_.capabilities().cmd_vel) {
-    const NavigationStatus status = robot_.navigation_status();
-    if (status == NavigationStatus::kSucceeded) enter_look();
-    if (status == NavigationStatus::kFailed) handle_miss(state.pose);
-    return;
+  const GoalNavigatorStep step = navigator_.tick(state);
+  if (step.stuck_replanned) {
+    emit(MissionEventKind::kStuck,
+         "no progress towards " + to_string(*goal_) + "; planned a new path");
   }
-  refresh_maps();
-  WaypointFollowerStep step = follower_->step(state, *field_);
-  if (step.goal_reached) {
+  if (step.status == GoalStatus::kReached) {
     enter_look();
-    return;
-  }
-  const double now = robot_.now_s();
-  const double to_goal = distance(state.pose, *goal_);
-  if (to_goal < best_goal_distance_m_ - kStuckProgressM) {
-    best_goal_distance_m_ = to_goal;
-    best_goal_time_s_ = now;
-  } else if (now - best_goal_time_s_ > options_.stuck_timeout_s) {
-    if (stuck_replans_ < options_.stuck_replans && plan_path(state.pose)) {
-      ++stuck_replans_;
-      best_goal_time_s_ = now;
-      emit(MissionEventKind::kStuck,
-           "no progress towards " + format_pose(*goal_) + "; planned a new path");
-    } else {
-      emit(MissionEventKind::kStuck,
-           "no progress towards " + format_pose(*goal_) + "; giving the viewpoint up");
-      handle_miss(state.pose);
-      return;
+  } else if (step.status == GoalStatus::kFailed) {
+    if (navigator_.failure() != GoalFailure::kRobotFailed) {
+      emit(MissionEventKind::kStuck, navigator_.failure_reason() + "; giving the viewpoint up");
     }
-  } else if (now >= next_replan_s_) {
-    plan_path(state.pose);  // Keeps the last path when the new plan fails.
+    handle_miss(state.pose);
   }
-  robot_.command_velocity(rotate_towards(state.pose,
-                                         follower_->progress().lookahead().translation(),
-                                         step.command, options_.rotation));
 }
 
 void MissionController::enter_look() {
@@ -200,7 +168,7 @@ void MissionController::tick_look(const RobotObservation& seen) {
 
 void MissionController::enter_center() {
   if (!centering_) centering_.emplace(options_.centering_term, camera_);
-  if (!center_planner_) center_planner_.emplace(options_.follower.planner);
+  if (!center_planner_) center_planner_.emplace(options_.navigation.follower.planner);
   center_planner_->reset();
   settled_ = 0;
   set_phase(MissionPhase::kCenter, "centering the " + object_ + " in the camera view");
@@ -230,14 +198,14 @@ void MissionController::tick_center(const UnicycleState& state, const RobotObser
     finish(MissionState::kSucceeded, MissionFailure::kNone, "");
     return;
   }
-  refresh_maps();
+  navigator_.refresh_maps(false);
   // The progress goal is the robot's own position facing the object: centering and zoom
   // (eqs. 5-7) decide the motion, the progress term only keeps it from wandering.
   const double bearing = camera_.bearing_of_column(box_centre_u(*last_detection_));
   const Pose2 hold{state.pose.x, state.pose.y, wrap_angle(state.pose.theta + bearing)};
-  const ProgressToGoal progress({hold}, options_.follower.progress);
+  const ProgressToGoal progress({hold}, options_.navigation.follower.progress);
   const std::vector<const ProgressTerm*> terms{&*centering_};
-  const LocalPlannerResult plan = center_planner_->plan(state, *field_, progress, terms);
+  const LocalPlannerResult plan = center_planner_->plan(state, navigator_.field(), progress, terms);
   robot_.command_velocity(plan.command);
 }
 
@@ -261,7 +229,7 @@ void MissionController::handle_miss(const Pose2& pose_seen) {
       ++result_.replans;
       emit(MissionEventKind::kReplan,
            "not in view; local search viewpoint " + std::to_string(search_->replans()) + " of " +
-               std::to_string(options_.search.max_replans) + " at " + format_pose(*next));
+               std::to_string(options_.search.max_replans) + " at " + to_string(*next));
       if (drive_to(*next, "local search")) return;
       search_->report_miss(*next);
     }
@@ -286,76 +254,15 @@ bool MissionController::try_next_cluster() {
 }
 
 bool MissionController::drive_to(const Pose2& goal, const std::string& why) {
-  const Pose2 robot = robot_.state().pose;
   result_.viewpoints.push_back(goal);
   goal_ = goal;
-  path_.clear();
-  if (robot_.capabilities().cmd_vel) {
-    follower_.reset();
-    if (!plan_path(robot)) {
-      emit(MissionEventKind::kUnreachable,
-           why + " " + format_pose(goal) + " is unreachable: " + plan_error_);
-      return false;
-    }
-  } else {
-    robot_.navigate_to(goal);
+  if (!navigator_.start(goal)) {
+    emit(MissionEventKind::kUnreachable,
+         why + " " + to_string(goal) + " is unreachable: " + navigator_.failure_reason());
+    return false;
   }
-  best_goal_distance_m_ = distance(robot, goal);
-  best_goal_time_s_ = robot_.now_s();
-  stuck_replans_ = 0;
-  set_phase(MissionPhase::kNavigate, "driving to the " + why + " " + format_pose(goal));
+  set_phase(MissionPhase::kNavigate, "driving to the " + why + " " + to_string(goal));
   return true;
-}
-
-bool MissionController::plan_path(const Pose2& robot) {
-  refresh_maps();
-  next_replan_s_ = robot_.now_s() + options_.replan_period_s;
-  const std::optional<Pose2> from = nearest_free(robot);
-  if (!from) {
-    plan_error_ = "no free cell near the robot";
-    return false;
-  }
-  // A viewpoint inside the planning margin is moved to the nearest free cell; the follower
-  // still ends at the goal itself, where the local planner's own collision test decides.
-  const std::optional<Pose2> to = nearest_free(*goal_);
-  if (!to) {
-    plan_error_ = "no free cell near the goal";
-    return false;
-  }
-  try {
-    Path path = plan_theta_star(*costmap_, *from, *to, options_.global_planner);
-    path.waypoints.back() = *goal_;
-    path.waypoints.front() = robot;
-    path_ = path.waypoints;
-    follower_.emplace(std::move(path.waypoints), options_.follower);
-    return true;
-  } catch (const PlannerError& e) {
-    plan_error_ = e.what();
-    return false;
-  }
-}
-
-void MissionController::refresh_maps() {
-  const std::uint64_t version = robot_.occupancy_version();
-  if (field_ && version == map_version_) return;
-  DistanceFieldOptions field_options;
-  field_options.unknown_is_obstacle = true;
-  field_.emplace(robot_.occupancy(), field_options);
-  CostmapOptions costmap = options_.costmap;
-  costmap.robot_radius_m = options_.follower.planner.limits.radius_m + options_.planning_margin_m;
-  costmap_.emplace(robot_.occupancy(), *field_, costmap);
-  map_version_ = version;
-}
-
-std::optional<Pose2> MissionController::nearest_free(const Pose2& pose) const {
-  const std::optional<CellIndex> cell = costmap_->world_to_cell(pose.translation());
-  if (!cell) return std::nullopt;
-  const std::optional<CellIndex> free =
-      nearest_free_cell(*costmap_, *cell, options_.start_search_radius_m);
-  if (!free) return std::nullopt;
-  if (*free == *cell) return pose;
-  const Eigen::Vector2d p = costmap_->cell_center(*free);
-  return Pose2{p.x(), p.y(), pose.theta};
 }
 
 void MissionController::cancel(const std::string& reason) {
@@ -401,7 +308,9 @@ void MissionController::emit(MissionEventKind kind, const std::string& message) 
   event.phase = phase_;
   event.message = message;
   event.goal = goal_;
-  if (kind == MissionEventKind::kPhase && phase_ == MissionPhase::kNavigate) event.path = path_;
+  if (kind == MissionEventKind::kPhase && phase_ == MissionPhase::kNavigate) {
+    event.path = navigator_.path();
+  }
   if (kind == MissionEventKind::kDetected) event.detection = last_detection_;
   if (search_ && (kind == MissionEventKind::kReplan || kind == MissionEventKind::kAborted)) {
     event.probability_map = snapshot_of(search_->probability_map(), search_->window());

@@ -10,14 +10,13 @@
 #include "core/geometry/camera_model.h"
 #include "core/graph/pose_graph.h"
 #include "core/graph/viewpoint_query.h"
-#include "core/map/distance_field.h"
+#include "core/nav/goal_navigator.h"
 #include "core/nav/mission_options.h"
 #include "core/nav/mission_types.h"
 #include "core/nav/robot.h"
 #include "core/perception/encoder.h"
 #include "core/planning/centering/object_centering.h"
-#include "core/planning/costmap.h"
-#include "core/planning/local/waypoint_follower.h"
+#include "core/planning/local/local_planner.h"
 #include "core/search/local_search.h"
 
 namespace vlpg {
@@ -31,11 +30,11 @@ struct MissionContext {
 };
 
 // The mission state machine over a Robot (paper Fig. 1-a): initial viewpoint from the VLPG,
-// navigate (Theta* + MPEPC local planner), detect, centre; or, not in view, local search and
-// navigate again; optionally the next-ranked cluster; success, or aborted with a reason. Driven
-// by tick() once per control period from one thread; every transition is a MissionEvent, the
-// first one when start*() is called (accepting a mission is the caller's: a service accepts and
-// queues it before a controller exists), the last one carrying the result.
+// navigate (GoalNavigator: Theta* + MPEPC local planner, arriving at the heading), detect, centre;
+// or, not in view, local search and navigate again; optionally the next-ranked cluster; success, or
+// aborted with a reason. Driven by tick() once per control period from one thread; every transition
+// is a MissionEvent, the first one when start*() is called (accepting a mission is the caller's: a
+// service accepts and queues it before a controller exists), the last one carrying the result.
 class MissionController {
  public:
   using EventSink = std::function<void(const MissionEvent&)>;
@@ -75,7 +74,7 @@ class MissionController {
 
  private:
   void begin(std::vector<ViewpointCluster> clusters);
-  void tick_navigate(const UnicycleState& state, const RobotObservation& seen);
+  void tick_navigate(const UnicycleState& state);
   void tick_look(const RobotObservation& seen);
   void tick_center(const UnicycleState& state, const RobotObservation& seen);
   void enter_look();
@@ -83,12 +82,6 @@ class MissionController {
   void handle_miss(const Pose2& pose_seen);
   bool try_next_cluster();
   bool drive_to(const Pose2& goal, const std::string& why);
-  // Theta* from 'robot' to the goal; on success the follower takes the new path.
-  bool plan_path(const Pose2& robot);
-  void refresh_maps();
-  // 'pose' when its cell is not lethal, else the nearest cell within start_search_radius_m
-  // that is not (heading kept); nullopt when none is.
-  std::optional<Pose2> nearest_free(const Pose2& pose) const;
   bool confirmed() const { return consecutive_ >= options_.confirm_detections; }
   void finish(MissionState state, MissionFailure failure, const std::string& reason);
   void emit(MissionEventKind kind, const std::string& message);
@@ -108,17 +101,8 @@ class MissionController {
   std::vector<ViewpointCluster> clusters_;
   std::size_t cluster_ = 0;
 
-  std::uint64_t map_version_ = 0;
-  std::optional<DistanceField> field_;
-  std::optional<Costmap> costmap_;
+  GoalNavigator navigator_;
   std::optional<Pose2> goal_;
-  std::vector<Pose2> path_;
-  std::optional<WaypointFollower> follower_;
-  double best_goal_distance_m_ = 0.0;
-  double best_goal_time_s_ = 0.0;
-  double next_replan_s_ = 0.0;
-  int stuck_replans_ = 0;
-  std::string plan_error_;
 
   int consecutive_ = 0;
   std::optional<Detection> last_detection_;

@@ -3,11 +3,8 @@
 
 #include "core/geometry/camera_model.h"
 #include "core/graph/viewpoint_query.h"
-#include "core/nav/rotation_shim.h"
+#include "core/nav/goal_navigator_options.h"
 #include "core/planning/centering/object_centering.h"
-#include "core/planning/costmap.h"
-#include "core/planning/global/grid_search_options.h"
-#include "core/planning/local/waypoint_follower_options.h"
 #include "core/search/local_search.h"
 
 namespace vlpg {
@@ -34,26 +31,14 @@ struct MissionOptions {
   int settle_cycles = 5;             // ... for this many cycles in a row: success, >= 1.
   double center_timeout_s = 30.0;    // Centering ends (success if in view) after this, s, > 0.
   double lost_timeout_s = 2.0;       // No box for this long while centering: look again, s, > 0.
-  double stuck_timeout_s = 10.0;     // A goal not 0.25 m closer for this long: replan, s, > 0.
-  int stuck_replans = 2;             // New paths tried when stuck before the goal is missed, >= 0.
-  double replan_period_s = 3.0;      // Theta* re-run to the current goal this often, s, > 0.
-  double start_search_radius_m = 0.5;  // Plans start from a free cell this near when needed, m.
-  // Theta*'s lethal radius is the robot's plus this, m, >= 0: gaps the local planner would only
-  // squeeze through under its collision probability are planned around instead.
-  double planning_margin_m = 0.1;
 
   CameraOptions camera;                   // The robot's camera (centering, pixel errors).
   ViewpointQueryOptions query;            // Initial viewpoint (Sec. III-B).
   ObjectCenteringOptions centering_term;  // Weights of eqs. 5-7.
   LocalSearchOptions search;              // Sec. IV-B.
-  CostmapOptions costmap;                 // Planning costmap of the robot's map.
-  GridSearchOptions global_planner;       // Theta*.
-  WaypointFollowerOptions follower = default_follower();  // Local planner to the viewpoint.
-  RotationShimOptions rotation;  // Turn in place when facing away from the path.
+  // Driving to a viewpoint: Theta*, the follower (0.15 m / 0.15 rad), replans, stuck timeout.
+  GoalNavigatorOptions navigation;
 
-  // The follower for missions: 0.15 m / 0.15 rad goal tolerances and a local-planner search
-  // bounded by evaluation counts (120 + 60 rollouts), not the wall clock, so runs repeat.
-  static WaypointFollowerOptions default_follower();
   // Throws std::invalid_argument naming the first field (or part) out of range.
   void validate() const;
 };

@@ -126,6 +126,24 @@ TEST_F(MissionControllerTest, TimesOutAfterItsDuration) {
   EXPECT_NEAR(r.result.duration_s, 2.0, 0.11);
 }
 
+// Issue 18: a mission that reaches its viewpoint's position also faces it (the VLPG baseline,
+// without centering, ends where the navigator stopped it).
+TEST_F(MissionControllerTest, WithoutCenteringItEndsFacingTheViewpoint) {
+  MissionOptions options;
+  options.centering = false;
+  options.local_search = false;
+  for (const std::string object : {"television", "oven", "couch"}) {
+    const Run r = run(object, options);
+    ASSERT_FALSE(r.result.viewpoints.empty()) << object;
+    const Pose2& viewpoint = r.result.viewpoints.back();
+    const WaypointFollowerOptions& tolerance = options.navigation.follower;
+    if (distance(r.true_pose, viewpoint) > tolerance.goal_tolerance_m) continue;
+    EXPECT_LE(std::abs(angle_difference(r.true_pose.theta, viewpoint.theta)),
+              tolerance.goal_heading_tolerance_rad + 1e-9)
+        << object << ": " << r.result.reason;
+  }
+}
+
 TEST_F(MissionControllerTest, WithoutAGraphItAbortsWithAReason) {
   SimulatedRobot robot(house_->world, kStart, SimulatedRobotOptions{});
   const PoseGraph empty(house_->graph.options());
