@@ -10,14 +10,16 @@
 #include "core/eval/sae.h"
 #include "core/geometry/angle.h"
 #include "core/graph/viewpoint_query.h"
-#include "core/nav/exploration.h"
+#include "core/nav/exploration_controller.h"
 #include "core/nav/mission_controller.h"
 #include "core/options/option_checks.h"
 #include "core/perception/detection.h"
 #include "core/perception/query_prompt.h"
 #include "core/planning/centering/bbox_depth.h"
 #include "core/sim/column_camera.h"
+#include "core/sim/sim_camera_view.h"
 #include "core/sim/sim_detector.h"
+#include "core/sim/simulated_exploration.h"
 
 namespace vlpg {
 
@@ -176,36 +178,38 @@ EpisodeRunner::Outcome EpisodeRunner::run_mission(const EpisodeSpec& spec,
 
 EpisodeRunner::Outcome EpisodeRunner::run_frontier(const EpisodeSpec& spec,
                                                    const Scenario& scenario) const {
-  const SimulatedRobotOptions ro = robot_options(scenario, scenario_seed(spec));
+  SimulatedRobotOptions ro = robot_options(scenario, scenario_seed(spec));
+  ro.slam = true;  // Exploring: the robot maps with its range sensor.
+  ro.frame_pixels = false;
   const MissionOptions mission = mission_options_for(spec.method, options_.mission);
   const SimDetector detector(scenario.world.objects, ro.detector);
   ExplorationOptions eo = options_.frontier;
-  eo.max_sim_time_s = mission.max_duration_s;
-  eo.limits = ro.limits;
-  eo.robot = ro.robot;
-  eo.camera = ro.camera;
+  eo.max_robot_time_s = mission.max_duration_s;
   int consecutive = 0;
-  std::uint64_t frame = 0;
+  std::uint64_t frame_index = 0;
   std::optional<std::pair<Detection, Pose2>> found;
   ExplorationCallbacks callbacks;
-  callbacks.stop_on_view = [&](const CameraView& view, const Pose2& estimated) {
-    const std::optional<Detection> d =
-        detector.detect_view(view, scenario.world, spec.object, ro.detector_seed + frame++);
+  callbacks.stop_on_frame = [&](const CameraFrame& frame) {
+    const SimCameraView* view = sim_view_of(frame);
+    if (view == nullptr) return false;
+    const std::optional<Detection> d = detector.detect_view(view->view, *view->world, spec.object,
+                                                            ro.detector_seed + frame_index++);
     consecutive = d && d->score >= mission.min_detection_score ? consecutive + 1 : 0;
-    if (consecutive >= mission.confirm_detections) found.emplace(*d, estimated);
+    if (consecutive >= mission.confirm_detections) found.emplace(*d, frame.camera_pose);
     return found.has_value();
   };
-  const ExplorationResult explored =
-      explore(scenario.world, scenario.start, encoder_, eo, callbacks);
+  SimulatedRobot explorer_robot(scenario.world, scenario.start, ro);
+  ExplorationController explorer(explorer_robot, {}, eo, callbacks);
+  const SimulatedExplorationResult explored = run_exploration(explorer, explorer_robot);
 
   Outcome out;
-  out.trajectory = explored.trajectory;
+  out.trajectory = explored.true_trajectory;
   out.path_length_m = explored.driven_m;
-  out.sim_time_s = explored.sim_time_s;
-  out.final_pose = explored.trajectory.back();
+  out.sim_time_s = explored.robot_time_s;
+  out.final_pose = explored.true_trajectory.back();
   out.mission.state = MissionState::kAborted;
-  out.mission.failure = explored.stop == ExplorationStop::kMaxSimTime ? MissionFailure::kTimeout
-                                                                      : MissionFailure::kNotFound;
+  out.mission.failure = explored.stop == ExplorationStop::kMaxRobotTime ? MissionFailure::kTimeout
+                                                                        : MissionFailure::kNotFound;
   if (!found) return out;
 
   // Approach the detection: the object point at the box centre's bearing and map range.
@@ -221,11 +225,12 @@ EpisodeRunner::Outcome EpisodeRunner::run_frontier(const EpisodeSpec& spec,
   const Pose2 approach{at.x(), at.y(), bearing};
 
   SimulatedRobotOptions after = ro;
+  after.slam = false;  // The approach plans in the prior map, as the VLPG methods do.
   // The odometry restarts at the true pose; keep the estimate where exploration left it.
   after.estimate_offset = {estimated.x - out.final_pose.x, estimated.y - out.final_pose.y,
                            angle_difference(out.final_pose.theta, estimated.theta)};
   MissionOptions m = mission;
-  m.max_duration_s = std::max(1e-3, mission.max_duration_s - explored.sim_time_s);
+  m.max_duration_s = std::max(1e-3, mission.max_duration_s - explored.robot_time_s);
   SimulatedRobot robot(scenario.world, out.final_pose, after);
   MissionController controller({nullptr, &world_.map, &encoder_}, robot, spec.object, m);
   controller.start_with_viewpoint(approach);

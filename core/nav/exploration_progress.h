@@ -7,10 +7,10 @@ namespace vlpg {
 
 // A snapshot of a running exploration, for progress display.
 struct ExplorationProgress {
-  double explored_m2 = 0.0;    // Known free area, m^2.
+  double explored_m2 = 0.0;    // Known free area of the robot's map, m^2.
   std::int64_t nodes = 0;      // VLPG nodes inserted so far.
   std::int64_t frontiers = 0;  // Frontiers found at the last goal selection.
-  double sim_time_s = 0.0;     // Robot time, s.
+  double robot_time_s = 0.0;   // Robot time since the start, s.
   double wall_s = 0.0;         // Wall time since the start, s.
 };
 

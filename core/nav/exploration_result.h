@@ -2,6 +2,7 @@
 #define VLPG_CORE_NAV_EXPLORATION_RESULT_H_
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "core/geometry/pose2.h"
@@ -11,26 +12,26 @@ namespace vlpg {
 
 enum class ExplorationStop {
   kNoReachableFrontier,  // Done: every frontier was explored or given up.
-  kMaxSimTime,           // ExplorationOptions.max_sim_time_s ran out.
-  kStoppedByView,        // ExplorationCallbacks.stop_on_view asked to stop.
+  kMaxRobotTime,         // ExplorationOptions.max_robot_time_s ran out.
+  kStoppedByView,        // ExplorationCallbacks.stop_on_frame asked to stop.
+  kCanceled,             // ExplorationController::cancel().
 };
 
 // What an exploration did and built.
 struct ExplorationResult {
   ExplorationStop stop = ExplorationStop::kNoReachableFrontier;
-  // The map the sensor built (unknown = -1); a 1-cell placeholder until explore() returns.
+  std::string reason;  // Why it ended, in words.
+  // The robot's map at the end (unknown = -1); a 1-cell placeholder until it ends.
   OccupancyGrid known_map = OccupancyGrid::filled(1, 1, 1.0, Pose2{}, OccupancyGrid::kUnknown);
-  std::vector<Pose2> trajectory;            // True pose after every control period, from the start.
-  std::vector<Pose2> estimated_trajectory;  // Odometry pose at the same instants.
-  std::int64_t nodes_offered = 0;           // Views handed to on_node.
-  std::int64_t nodes_inserted = 0;          // Of them, inserted.
-  double explored_m2 = 0.0;                 // Known free area, m^2.
-  double sim_time_s = 0.0;                  // Robot time, s.
-  double wall_s = 0.0;                      // Wall time, s.
-  double driven_m = 0.0;                    // Path length of the true trajectory, m.
-  std::int64_t collisions = 0;              // Steps that ended at a contact with the true map.
-  std::int64_t goals_reached = 0;           // Frontier goals reached, or seen on the way.
-  std::int64_t goals_abandoned = 0;         // Frontier goals given up (no path, stuck).
+  std::vector<Pose2> trajectory;     // The robot's pose estimate at every control period.
+  std::int64_t nodes_offered = 0;    // Views handed to on_node.
+  std::int64_t nodes_inserted = 0;   // Of them, inserted.
+  double explored_m2 = 0.0;          // Known free area, m^2.
+  double robot_time_s = 0.0;         // Robot time, s.
+  double wall_s = 0.0;               // Wall time, s.
+  std::int64_t goals_reached = 0;    // Frontier goals reached, or seen on the way.
+  std::int64_t goals_abandoned = 0;  // Frontier goals given up (no path, stuck).
+  std::int64_t frontiers_left = 0;   // Frontiers at the end (unreachable or given up).
 };
 
 }  // namespace vlpg

@@ -16,6 +16,7 @@ void SimulatedRobotOptions::validate() const {
   camera.validate();
   detector.validate();
   if (!estimate_offset.is_finite()) checks.fail("estimate_offset", "must be finite");
+  checks.positive(slam_range_m, "slam_range_m");
 }
 
 SimulatedRobot::SimulatedRobot(World world, const Pose2& start,
@@ -25,7 +26,16 @@ SimulatedRobot::SimulatedRobot(World world, const Pose2& start,
       camera_(std::make_unique<const ColumnCamera>(*world_, options.camera)),
       detector_(world_->objects, options.detector),
       robot_(world_->map, options.limits, options.robot, start),
-      clock_(options.robot.control_period_s) {}
+      clock_(options.robot.control_period_s) {
+  if (options_.slam) {
+    slam_.emplace(world_->map, options_.slam_range_m);
+    slam_->observe(robot_.pose());
+  }
+}
+
+const OccupancyGrid& SimulatedRobot::occupancy() const {
+  return slam_ ? slam_->known() : world_->map;
+}
 
 UnicycleState SimulatedRobot::state() const {
   UnicycleState state = robot_.state();
@@ -71,6 +81,7 @@ void SimulatedRobot::navigate_to(const Pose2& goal) {
 SimRobotStep SimulatedRobot::step() {
   const SimRobotStep step = robot_.step(command_);
   clock_.advance();
+  if (slam_ && slam_->observe(robot_.pose()) > 0) ++map_version_;
   return step;
 }
 

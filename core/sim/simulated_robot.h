@@ -12,6 +12,7 @@
 #include "core/nav/robot.h"
 #include "core/planning/unicycle_limits.h"
 #include "core/sim/column_camera.h"
+#include "core/sim/exploration_map.h"
 #include "core/sim/sim_clock.h"
 #include "core/sim/sim_detector.h"
 #include "core/sim/sim_robot.h"
@@ -32,15 +33,21 @@ struct SimulatedRobotOptions {
   // latest_frame() paints the BGR image; off, its frames carry the privileged view only (all the
   // simulated encoder and detector read), which spares the painting in evaluation.
   bool frame_pixels = true;
+  // The robot maps with its 360-degree range sensor (ExplorationMap, the simulated SLAM):
+  // occupancy() starts unknown and grows as it drives, so it has frontiers like a real robot.
+  // Off, occupancy() is the true map (a prior map, as missions in evaluation use).
+  bool slam = false;
+  double slam_range_m = 4.0;  // The mapping sensor's range (a lidar's), m, > 0.
 
   // Throws std::invalid_argument naming the first field (or nested field) out of range.
   void validate() const;
 };
 
 // The in-process simulated robot behind the Robot interface: the unicycle of SimRobot in a
-// World whose true map is also the map it navigates in, its column camera and the simulated
-// detector. Velocity commands only (capability cmd_vel); step() advances it by one control
-// period with the last command. Owns its World, so perturbed copies can be handed in.
+// World whose true map (or, with slam, the map its range sensor built) is the map it navigates
+// in, its column camera and the simulated detector. Velocity commands only (capability cmd_vel);
+// step() advances it by one control period with the last command. Owns its World, so perturbed
+// copies can be handed in.
 class SimulatedRobot final : public Robot {
  public:
   // Throws std::invalid_argument for bad options or a 'start' in collision.
@@ -49,8 +56,9 @@ class SimulatedRobot final : public Robot {
   RobotCapabilities capabilities() const override { return {false, true}; }
   double now_s() const override { return clock_.now_s(); }
   UnicycleState state() const override;
-  const OccupancyGrid& occupancy() const override { return world_->map; }
-  std::uint64_t occupancy_version() const override { return 1; }
+  const OccupancyGrid& occupancy() const override;
+  // Increases whenever the SLAM map gains cells; 1 for the true map.
+  std::uint64_t occupancy_version() const override { return map_version_; }
   RobotObservation observe(std::string_view object_phrase) override;
   // The frame of the current control period (sequence: its tick), from the true pose, with its
   // SimCameraView as the privileged view; the camera pose is the estimated pose.
@@ -79,6 +87,8 @@ class SimulatedRobot final : public Robot {
   SimDetector detector_;
   SimRobot robot_;
   SimClock clock_;
+  std::optional<ExplorationMap> slam_;  // With options.slam only.
+  std::uint64_t map_version_ = 1;
   UnicycleCommand command_;
   std::uint64_t frames_ = 0;
 };

@@ -13,9 +13,10 @@
 #include <vector>
 
 #include "core/map/distance_field.h"
-#include "core/nav/exploration.h"
+#include "core/nav/exploration_controller.h"
 #include "core/options/option_checks.h"
 #include "core/sim/sim_encoder.h"
+#include "core/sim/sim_frame_embedding.h"
 #include "db/graph_store.h"
 #include "server/service/pending_graph_writes.h"
 #include "server/world/world_json.h"
@@ -67,7 +68,7 @@ void write_png(const std::filesystem::path& path, const OccupancyGrid& map,
 
 void print_progress(std::ostream& out, const ExplorationProgress& p) {
   out << "\rexplore: " << std::fixed << std::setprecision(1) << p.explored_m2 << " m^2 explored, "
-      << p.nodes << " nodes, " << p.frontiers << " frontiers, sim " << p.sim_time_s << " s, wall "
+      << p.nodes << " nodes, " << p.frontiers << " frontiers, sim " << p.robot_time_s << " s, wall "
       << p.wall_s << " s   " << std::flush;
 }
 
@@ -113,6 +114,13 @@ Pose2 resolve_start(const OccupancyGrid& map, const std::optional<Pose2>& reques
   return clear_start(map, requested.value_or(kDefaultStart), radius_m);
 }
 
+SimulatedRobotOptions ExploreCommandOptions::exploring_robot() {
+  SimulatedRobotOptions robot;
+  robot.slam = true;
+  robot.frame_pixels = false;
+  return robot;
+}
+
 void ExploreCommandOptions::validate() const {
   const OptionChecks checks("ExploreCommandOptions");
   if (start && !start->is_finite()) checks.fail("start", "must be finite");
@@ -120,6 +128,8 @@ void ExploreCommandOptions::validate() const {
   checks.require(batch_nodes >= 1, "batch_nodes", static_cast<double>(batch_nodes), ">= 1");
   checks.require(png_pixels_per_cell >= 1, "png_pixels_per_cell", png_pixels_per_cell, ">= 1");
   exploration.validate();
+  robot.validate();
+  if (!robot.slam) checks.fail("robot.slam", "must be true: exploration needs the robot's own map");
 }
 
 ExploreReport explore_into_store(const std::filesystem::path& world_dir,
@@ -131,7 +141,7 @@ ExploreReport explore_into_store(const std::filesystem::path& world_dir,
   ExploreReport report;
   report.site = world_site_name(world_dir);
   report.encoder_id = encoder->id();
-  report.start = resolve_start(world.map, options.start, options.exploration.limits.radius_m);
+  report.start = resolve_start(world.map, options.start, options.robot.limits.radius_m);
 
   GraphStore store = GraphStore::open(db_path);
   store.register_encoder(encoder->id(), encoder->dim(),
@@ -167,7 +177,10 @@ ExploreReport explore_into_store(const std::filesystem::path& world_dir,
   callbacks.on_progress = [&](const ExplorationProgress& p) { print_progress(progress, p); };
   progress << "explore: " << report.site << " from (" << report.start.x << ", " << report.start.y
            << ", " << report.start.theta << ") into " << db_path.string() << "\n";
-  report.exploration = explore(world, report.start, *encoder, options.exploration, callbacks);
+  SimulatedRobot robot(world, report.start, options.robot);
+  ExplorationController controller(robot, sim_view_embedding(*encoder, options.encoder_seed),
+                                   options.exploration, callbacks);
+  report.exploration = run_exploration(controller, robot);
   pending.flush(store, graph_id);
   store.save_map(site, "explored", report.exploration.known_map);
   store.save_map(site, "map", world.map);
@@ -180,13 +193,13 @@ ExploreReport explore_into_store(const std::filesystem::path& world_dir,
           : 0.0;
   report.png =
       options.png.empty() ? std::filesystem::path(db_path.string() + ".explore.png") : options.png;
-  write_png(report.png, report.exploration.known_map, report.exploration.trajectory, added,
+  write_png(report.png, report.exploration.known_map, report.exploration.true_trajectory, added,
             options.png_pixels_per_cell);
-  const ExplorationResult& r = report.exploration;
-  progress << "\nexplore: " << (r.stop == ExplorationStop::kMaxSimTime ? "time limit" : "done")
+  const SimulatedExplorationResult& r = report.exploration;
+  progress << "\nexplore: " << (r.stop == ExplorationStop::kMaxRobotTime ? "time limit" : "done")
            << ": " << report.nodes_added << " nodes (graph " << report.graph_nodes << "), "
            << std::setprecision(1) << r.explored_m2 << " m^2 explored, " << report.nodes_per_100m2
-           << " nodes per 100 m^2, sim " << r.sim_time_s << " s, wall " << r.wall_s << " s, "
+           << " nodes per 100 m^2, sim " << r.robot_time_s << " s, wall " << r.wall_s << " s, "
            << r.driven_m << " m driven, " << r.collisions << " collisions\n"
            << "explore: picture " << report.png.string() << "\n";
   return report;

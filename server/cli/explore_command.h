@@ -12,7 +12,8 @@
 #include "core/graph/pose_graph.h"
 #include "core/map/occupancy_grid.h"
 #include "core/nav/exploration_options.h"
-#include "core/nav/exploration_result.h"
+#include "core/sim/simulated_exploration.h"
+#include "core/sim/simulated_robot.h"
 
 namespace vlpg::server {
 
@@ -26,6 +27,12 @@ struct ExploreCommandOptions {
   std::filesystem::path png;       // The picture; empty means <db>.explore.png.
   int png_pixels_per_cell = 3;     // Picture scale, pixels per map cell, >= 1.
   ExplorationOptions exploration;  // The exploration itself.
+  // The simulated robot: it maps with its range sensor (slam, required) and its frames carry
+  // the privileged view only, which is all the simulated encoder reads.
+  SimulatedRobotOptions robot = exploring_robot();
+  std::uint64_t encoder_seed = 7;  // Seeds the encoder noise of frame k as encoder_seed + k.
+
+  static SimulatedRobotOptions exploring_robot();
 
   // Throws std::invalid_argument naming the first field out of range.
   void validate() const;
@@ -33,7 +40,7 @@ struct ExploreCommandOptions {
 
 // What run_explore() did, for tests and the summary line.
 struct ExploreReport {
-  ExplorationResult exploration;
+  SimulatedExplorationResult exploration;
   Pose2 start;                   // The start actually used.
   std::int64_t nodes_added = 0;  // Nodes this run persisted.
   std::int64_t graph_nodes = 0;  // Nodes of the stored graph afterwards.

@@ -81,7 +81,7 @@ std::unique_ptr<GraphService> GraphService::open(const ServeOptions& options,
     s->file_.reset();  // The explorer opens the file's single writer itself.
     ExploreCommandOptions explore;
     explore.novelty_eps = options.novelty_eps;
-    explore.exploration.max_sim_time_s = options.explore_max_sim_time_s;
+    explore.exploration.max_robot_time_s = options.explore_max_sim_time_s;
     const ExploreReport report = explore_into_store(options.world, options.db, explore, log.raw());
     log.info("exploration done", {{"nodes", report.graph_nodes},
                                   {"explored_m2", report.exploration.explored_m2},

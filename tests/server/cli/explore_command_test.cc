@@ -23,12 +23,12 @@ TEST(ExploreCommandTest, ExploresTheDefaultWorldIntoTheStore) {
   options.png = std::filesystem::temp_directory_path() / "vlpg_explore_two_bedroom_house.png";
   std::ostringstream progress;
   const ExploreReport report = explore_into_store(kDefaultWorld, db, options, progress);
-  const ExplorationResult& r = report.exploration;
+  const SimulatedExplorationResult& r = report.exploration;
   std::printf(
       "[ two_bedroom_house ] %lld nodes, %.1f m^2 explored, %.0f nodes per 100 m^2, sim %.1f s, "
       "wall %.1f s, %.1f m driven, %lld collisions, picture %s\n",
       static_cast<long long>(report.nodes_added), r.explored_m2, report.nodes_per_100m2,
-      r.sim_time_s, r.wall_s, r.driven_m, static_cast<long long>(r.collisions),
+      r.robot_time_s, r.wall_s, r.driven_m, static_cast<long long>(r.collisions),
       report.png.string().c_str());
 
   EXPECT_EQ(r.stop, ExplorationStop::kNoReachableFrontier);

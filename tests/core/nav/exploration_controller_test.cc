@@ -1,12 +1,17 @@
-#include "core/nav/exploration.h"
+#include "core/nav/exploration_controller.h"
 
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "core/sim/sim_encoder.h"
+#include "core/sim/sim_frame_embedding.h"
+#include "core/sim/simulated_exploration.h"
 
 namespace vlpg {
 namespace {
@@ -77,7 +82,24 @@ std::vector<std::int32_t> reachable_free(const OccupancyGrid& map, CellIndex sta
   return cells;
 }
 
-TEST(ExplorationTest, ExploresBothRoomsWithoutCollisionAndStops) {
+SimulatedRobotOptions mapping_robot() {
+  SimulatedRobotOptions o;
+  o.slam = true;
+  o.frame_pixels = false;
+  return o;
+}
+
+// The simulated robot from 'start' in 'world', explored to the end.
+SimulatedExplorationResult explore(const World& world, const Pose2& start,
+                                   const SimEncoder& encoder, const ExplorationOptions& options,
+                                   ExplorationCallbacks callbacks = {}) {
+  SimulatedRobot robot(world, start, mapping_robot());
+  ExplorationController controller(robot, sim_view_embedding(encoder, 7), options,
+                                   std::move(callbacks));
+  return run_exploration(controller, robot);
+}
+
+TEST(ExplorationControllerTest, ExploresBothRoomsWithoutCollisionAndStops) {
   const World world = two_rooms();
   const SimEncoder encoder(world.objects, SimEncoderOptions{});
   const Pose2 start{1.0, 3.0, 0.0};
@@ -95,8 +117,8 @@ TEST(ExplorationTest, ExploresBothRoomsWithoutCollisionAndStops) {
   int progress_calls = 0;
   callbacks.on_progress = [&](const ExplorationProgress&) { ++progress_calls; };
   ExplorationOptions options;
-  options.max_sim_time_s = 600.0;
-  const ExplorationResult r = explore(world, start, encoder, options, callbacks);
+  options.max_robot_time_s = 600.0;
+  const SimulatedExplorationResult r = explore(world, start, encoder, options, callbacks);
 
   const std::vector<std::int32_t> reachable =
       reachable_free(world.map, *world.map.world_to_cell(start.translation()));
@@ -110,7 +132,7 @@ TEST(ExplorationTest, ExploresBothRoomsWithoutCollisionAndStops) {
       "%.2f s, driven %.1f m, goals %lld reached / %lld given up\n",
       100.0 * coverage, static_cast<double>(reachable.size()) * kResolution * kResolution,
       static_cast<long long>(r.nodes_inserted), static_cast<long long>(r.nodes_offered),
-      r.sim_time_s, r.wall_s, r.driven_m, static_cast<long long>(r.goals_reached),
+      r.robot_time_s, r.wall_s, r.driven_m, static_cast<long long>(r.goals_reached),
       static_cast<long long>(r.goals_abandoned));
   EXPECT_EQ(r.stop, ExplorationStop::kNoReachableFrontier);
   EXPECT_GE(coverage, 0.95);
@@ -120,32 +142,88 @@ TEST(ExplorationTest, ExploresBothRoomsWithoutCollisionAndStops) {
   EXPECT_GT(r.nodes_inserted, 10);
   EXPECT_GT(progress_calls, 1);
   // One view per node period of robot time.
-  EXPECT_NEAR(static_cast<double>(r.nodes_offered), r.sim_time_s / options.node_period_s, 2.0);
-  EXPECT_EQ(r.trajectory.size(), r.estimated_trajectory.size());
+  EXPECT_NEAR(static_cast<double>(r.nodes_offered), r.robot_time_s / options.node_period_s, 2.0);
+  EXPECT_EQ(r.trajectory.size(), r.true_trajectory.size());
+  EXPECT_FALSE(r.reason.empty());
   // The east room (past the door at x = 4 m) was visited.
   bool east = false;
-  for (const Pose2& p : r.trajectory) east = east || p.x > 4.5;
+  for (const Pose2& p : r.true_trajectory) east = east || p.x > 4.5;
   EXPECT_TRUE(east);
 }
 
-TEST(ExplorationTest, StopsAtTheSimTimeLimit) {
+TEST(ExplorationControllerTest, StopsAtTheTimeLimit) {
   const World world = two_rooms();
   const SimEncoder encoder(world.objects, SimEncoderOptions{});
   ExplorationOptions options;
-  options.max_sim_time_s = 5.0;
-  const ExplorationResult r = explore(world, {1.0, 3.0, 0.0}, encoder, options);
-  EXPECT_EQ(r.stop, ExplorationStop::kMaxSimTime);
-  EXPECT_NEAR(r.sim_time_s, 5.0, 0.1 + 1e-9);
+  options.max_robot_time_s = 5.0;
+  const SimulatedExplorationResult r = explore(world, {1.0, 3.0, 0.0}, encoder, options);
+  EXPECT_EQ(r.stop, ExplorationStop::kMaxRobotTime);
+  EXPECT_NEAR(r.robot_time_s, 5.0, 0.1 + 1e-9);
 }
 
-TEST(ExplorationTest, RejectsBadOptionsAndStarts) {
+TEST(ExplorationControllerTest, CancelEndsWithItsReasonAndStopsTheRobot) {
   const World world = two_rooms();
   const SimEncoder encoder(world.objects, SimEncoderOptions{});
+  SimulatedRobot robot(world, {1.0, 3.0, 0.0}, mapping_robot());
+  ExplorationController controller(robot, sim_view_embedding(encoder, 7), ExplorationOptions{});
+  for (int i = 0; i < 30; ++i) {
+    ASSERT_TRUE(controller.tick());
+    robot.step();
+  }
+  controller.cancel("canceled by the test");
+  EXPECT_FALSE(controller.tick());
+  EXPECT_EQ(controller.result().stop, ExplorationStop::kCanceled);
+  EXPECT_EQ(controller.result().reason, "canceled by the test");
+  EXPECT_GT(controller.result().explored_m2, 0.0);
+  robot.step();
+  robot.step();
+  EXPECT_NEAR(robot.state().v_mps, 0.0, 0.5);  // Decelerating from the stop command.
+}
+
+TEST(ExplorationControllerTest, StopOnFrameSeesTheRobotsFrames) {
+  const World world = two_rooms();
+  const SimEncoder encoder(world.objects, SimEncoderOptions{});
+  SimulatedRobot robot(world, {1.0, 3.0, 0.0}, mapping_robot());
+  ExplorationCallbacks callbacks;
+  std::vector<std::uint64_t> sequences;
+  callbacks.stop_on_frame = [&](const CameraFrame& frame) {
+    sequences.push_back(frame.sequence);
+    return sequences.size() == 10;
+  };
+  ExplorationController controller(robot, {}, ExplorationOptions{}, callbacks);
+  const SimulatedExplorationResult r = run_exploration(controller, robot);
+  EXPECT_EQ(r.stop, ExplorationStop::kStoppedByView);
+  ASSERT_EQ(sequences.size(), 10u);
+  for (std::size_t i = 1; i < sequences.size(); ++i) EXPECT_GT(sequences[i], sequences[i - 1]);
+  EXPECT_EQ(r.nodes_offered, 0);  // No on_node: nothing embedded.
+}
+
+TEST(ExplorationControllerTest, RejectsBadOptions) {
+  const World world = two_rooms();
+  SimulatedRobot robot(world, {1.0, 3.0, 0.0}, mapping_robot());
   ExplorationOptions options;
   options.node_period_s = 0.0;
-  EXPECT_THROW(explore(world, {1.0, 3.0, 0.0}, encoder, options), std::invalid_argument);
-  EXPECT_THROW(explore(world, {1.4, 1.3, 0.0}, encoder, ExplorationOptions{}),
-               std::invalid_argument);  // On the table.
+  EXPECT_THROW(ExplorationController(robot, {}, options), std::invalid_argument);
+  options = {};
+  options.navigation.costmap.unknown_is_obstacle = false;
+  EXPECT_THROW(ExplorationController(robot, {}, options), std::invalid_argument);
+}
+
+// Issue 16: exploration and navigation run over any Robot; nothing in core/nav may reach into
+// the simulator.
+TEST(ExplorationControllerTest, CoreNavIncludesNothingFromCoreSim) {
+  const std::filesystem::path nav = std::filesystem::path(VLPG_SOURCE_DIR) / "core" / "nav";
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(nav)) {
+    std::ifstream in(entry.path());
+    std::string line;
+    while (std::getline(in, line)) {
+      EXPECT_EQ(line.find("#include \"core/sim/"), std::string::npos)
+          << entry.path().filename() << ": " << line;
+    }
+    ++files;
+  }
+  EXPECT_GT(files, 10);
 }
 
 }  // namespace

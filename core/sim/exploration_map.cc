@@ -1,4 +1,4 @@
-#include "core/nav/exploration_map.h"
+#include "core/sim/exploration_map.h"
 
 #include <cmath>
 #include <stdexcept>

@@ -1,5 +1,5 @@
-#ifndef VLPG_CORE_NAV_EXPLORATION_MAP_H_
-#define VLPG_CORE_NAV_EXPLORATION_MAP_H_
+#ifndef VLPG_CORE_SIM_EXPLORATION_MAP_H_
+#define VLPG_CORE_SIM_EXPLORATION_MAP_H_
 
 #include <cstdint>
 #include <vector>
@@ -10,10 +10,10 @@
 
 namespace vlpg {
 
-// The map exploration builds: the true map's geometry with every cell unknown until a 360-degree
-// range sensor sees it (a real robot maps with its lidar; the camera only feeds the VLPG). Seen
-// cells take their true value; the sensor sees what FovRasterizer lights on the true map, as four
-// 90-degree sectors.
+// The simulated robot's SLAM: the true map's geometry with every cell unknown until a 360-degree
+// range sensor sees it (a real robot maps with its lidar; the camera only feeds the VLPG), so it
+// has frontiers as a real robot's map does. Seen cells take their true value; the sensor sees
+// what FovRasterizer lights on the true map, as four 90-degree sectors.
 class ExplorationMap {
  public:
   // Keeps a reference to 'truth', which must outlive this. Throws std::invalid_argument unless
@@ -38,4 +38,4 @@ class ExplorationMap {
 
 }  // namespace vlpg
 
-#endif  // VLPG_CORE_NAV_EXPLORATION_MAP_H_
+#endif  // VLPG_CORE_SIM_EXPLORATION_MAP_H_
