@@ -4,6 +4,7 @@
 #include <cmath>
 #include <utility>
 
+#include "core/geometry/pose2_format.h"
 #include "core/options/option_checks.h"
 
 namespace vlpg {
@@ -15,6 +16,12 @@ constexpr double kTimeEpsilonS = 1e-9;
 // Goals tried within one control cycle after one ended, before the robot waits a cycle.
 constexpr int kGoalsPerCycle = 4;
 
+GoalNavigatorOptions coverage_navigation(const ExplorationOptions& options) {
+  GoalNavigatorOptions n = options.navigation;
+  n.planning_margin_m = options.coverage.planning_margin_m;
+  return n;
+}
+
 }  // namespace
 
 ExplorationController::ExplorationController(Robot& robot, FrameEmbedding embed,
@@ -24,7 +31,9 @@ ExplorationController::ExplorationController(Robot& robot, FrameEmbedding embed,
       embed_(std::move(embed)),
       options_(validated(options)),
       callbacks_(std::move(callbacks)),
-      navigator_(robot, options_.navigation) {}
+      navigator_(robot, options_.navigation),
+      coverage_navigator_(robot, coverage_navigation(options_)),
+      coverage_(options_.coverage) {}
 
 bool ExplorationController::tick() {
   if (done_) return false;
@@ -58,14 +67,16 @@ bool ExplorationController::tick() {
   navigator_.refresh_maps(false);
   if (goal_ && now >= next_goal_check_s_) {
     next_goal_check_s_ = now + options_.navigation.replan_period_s;
-    if (!goal_frontier_remains()) {
+    if (target_ ? target_seen() : !goal_frontier_remains()) {
       ++result_.goals_reached;  // Seen on the way: no need to stand there.
       drop_goal(false);
     }
   }
   if (!navigate(state)) {
     finish(ExplorationStop::kNoReachableFrontier,
-           "no reachable frontier is left (" + std::to_string(frontiers_.size()) + " remain)");
+           "no reachable frontier (" + std::to_string(frontiers_.size()) + " unreachable) and " +
+               (options_.coverage.enabled ? "no unseen place with a viewpoint is left"
+                                          : "camera coverage off"));
     return false;
   }
   return true;
@@ -74,9 +85,17 @@ bool ExplorationController::tick() {
 bool ExplorationController::navigate(const UnicycleState& state) {
   for (int attempt = 0; attempt < kGoalsPerCycle; ++attempt) {
     if (!goal_ && !select_goal()) return false;
-    const GoalNavigatorStep step = navigator_.tick(state);
+    GoalNavigator& navigator = target_ ? coverage_navigator_ : navigator_;
+    const GoalNavigatorStep step = navigator.tick(state);
     if (step.status == GoalStatus::kActive) return true;
     if (step.status == GoalStatus::kReached) ++result_.goals_reached;
+    if (target_) {
+      end_coverage_goal(step.status == GoalStatus::kReached
+                            ? "not visible from the viewpoint " + to_string(*goal_)
+                            : "its viewpoint was not reached: " + navigator.failure_reason());
+      drop_goal(false);
+      continue;
+    }
     // A goal reached with its frontier still there could not see past it: not again.
     drop_goal(step.status == GoalStatus::kFailed || goal_frontier_remains());
   }
@@ -86,10 +105,14 @@ bool ExplorationController::navigate(const UnicycleState& state) {
 
 bool ExplorationController::offer_node() {
   const bool wants_node = static_cast<bool>(callbacks_.on_node);
-  if (!wants_node && !callbacks_.stop_on_frame) return false;
+  if (!wants_node && !callbacks_.stop_on_frame && !options_.coverage.enabled) return false;
   const std::optional<CameraFrame> frame = robot_.latest_frame();
   if (!frame || (last_frame_ && *last_frame_ == frame->sequence)) return false;
   last_frame_ = frame->sequence;
+  if (options_.coverage.enabled) {
+    coverage_.mark(robot_.occupancy(), robot_.occupancy_version(), frame->camera_pose,
+                   robot_.now_s());
+  }
   if (wants_node) {
     const std::optional<std::vector<float>> embedding = embed_ ? embed_(*frame) : std::nullopt;
     if (embedding) {
@@ -109,7 +132,12 @@ bool ExplorationController::select_goal() {
   const std::optional<CellIndex> start =
       from ? costmap.world_to_cell(from->translation()) : std::nullopt;
   if (!start) return false;
-  frontiers_ = detect_frontiers(robot_.occupancy(), costmap, *start, options_.frontier);
+  if (select_frontier_goal(costmap, *start)) return true;
+  return options_.coverage.enabled && select_coverage_goal(costmap, *start);
+}
+
+bool ExplorationController::select_frontier_goal(const Costmap& costmap, CellIndex start) {
+  frontiers_ = detect_frontiers(robot_.occupancy(), costmap, start, options_.frontier);
   std::sort(frontiers_.begin(), frontiers_.end(), [](const Frontier& a, const Frontier& b) {
     return a.goal_distance_m < b.goal_distance_m;
   });
@@ -130,13 +158,49 @@ bool ExplorationController::select_goal() {
   return false;
 }
 
+bool ExplorationController::select_coverage_goal(const Costmap& costmap, CellIndex start) {
+  const std::vector<float> distances = reachable_distances(costmap, start);
+  for (CoverageTarget& t : coverage_targets(robot_.occupancy(), costmap, distances, coverage_)) {
+    if (!t.viewpoint) {
+      give_up(t, "no reachable cell with clearance within " +
+                     std::to_string(options_.coverage.view_distance_m) + " m sees it");
+      continue;
+    }
+    if (!coverage_navigator_.start(*t.viewpoint, options_.coverage.heading_tolerance_rad)) {
+      give_up(t, "its viewpoint is unreachable: " + coverage_navigator_.failure_reason());
+      continue;
+    }
+    goal_ = *t.viewpoint;
+    target_ = std::move(t);
+    ++result_.coverage_goals;
+    return true;
+  }
+  return false;
+}
+
+void ExplorationController::end_coverage_goal(const std::string& why) {
+  give_up(*target_, why);
+  target_.reset();
+}
+
+void ExplorationController::give_up(const CoverageTarget& target, const std::string& reason) {
+  std::int64_t unseen = 0;
+  for (const std::int32_t i : target.cells) unseen += coverage_.seen(i) ? 0 : 1;
+  coverage_.give_up(target.cells);
+  if (unseen == 0) return;
+  result_.given_up.push_back(
+      {target.aim, static_cast<double>(unseen) * robot_.occupancy().cell_area(), reason});
+}
+
 void ExplorationController::drop_goal(bool blacklist) {
   if (blacklist && goal_) {
     blacklist_.push_back(goal_->translation());
     ++result_.goals_abandoned;
   }
   goal_.reset();
+  target_.reset();
   navigator_.clear();
+  coverage_navigator_.clear();
 }
 
 bool ExplorationController::goal_frontier_remains() const {
@@ -156,6 +220,11 @@ bool ExplorationController::goal_frontier_remains() const {
     }
   }
   return false;
+}
+
+bool ExplorationController::target_seen() const {
+  return std::all_of(target_->cells.begin(), target_->cells.end(),
+                     [this](std::int32_t i) { return coverage_.seen(i); });
 }
 
 bool ExplorationController::is_blacklisted(const Eigen::Vector2d& p) const {
@@ -178,6 +247,7 @@ void ExplorationController::finish(ExplorationStop stop, const std::string& reas
   result_.explored_m2 = free_area_m2();
   result_.robot_time_s = robot_.now_s() - start_s_;
   result_.frontiers_left = static_cast<std::int64_t>(frontiers_.size());
+  result_.seen_fraction = seen_fraction(&result_.reachable_free_cells);
   result_.wall_s = std::chrono::duration<double>(WallClock::now() - wall_start_).count();
   if (callbacks_.on_progress) callbacks_.on_progress(progress());
 }
@@ -190,11 +260,24 @@ double ExplorationController::free_area_m2() const {
   return static_cast<double>(free) * map.cell_area();
 }
 
+double ExplorationController::seen_fraction(std::int64_t* reachable) const {
+  const OccupancyGrid& map = robot_.occupancy();
+  const std::optional<CellIndex> robot = map.world_to_cell(robot_.state().pose.translation());
+  const std::vector<std::int32_t> cells =
+      robot ? connected_free_cells(map, *robot) : std::vector<std::int32_t>{};
+  if (reachable != nullptr) *reachable = static_cast<std::int64_t>(cells.size());
+  if (cells.empty()) return 0.0;
+  const auto seen = std::count_if(cells.begin(), cells.end(),
+                                  [this](std::int32_t i) { return coverage_.seen(i); });
+  return static_cast<double>(seen) / static_cast<double>(cells.size());
+}
+
 ExplorationProgress ExplorationController::progress() const {
   ExplorationProgress p;
   p.explored_m2 = free_area_m2();
   p.nodes = result_.nodes_inserted;
   p.frontiers = static_cast<std::int64_t>(frontiers_.size());
+  p.seen_fraction = seen_fraction(nullptr);
   p.robot_time_s = started_ ? robot_.now_s() - start_s_ : 0.0;
   p.wall_s = std::chrono::duration<double>(WallClock::now() - wall_start_).count();
   return p;

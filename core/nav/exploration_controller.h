@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/nav/camera_coverage.h"
 #include "core/nav/exploration_callbacks.h"
 #include "core/nav/exploration_options.h"
 #include "core/nav/exploration_progress.h"
@@ -22,7 +23,9 @@ namespace vlpg {
 // Frontier exploration over any Robot that builds the VLPG (paper Sec. III-A; Yamauchi, CIRA
 // 1997): frontiers of the robot's own map (Robot::occupancy()), the nearest reachable one's goal
 // driven to through GoalNavigator, moved on from when the frontier is seen, its goal reached, or
-// the goal is unreachable or stuck (then given up, i.e. blacklisted). Every node period the
+// the goal is unreachable or stuck (then given up, i.e. blacklisted). Then camera coverage: a
+// map of the free cells the camera has seen (CameraCoverage), and viewpoints facing the unseen
+// patches, until none is left; what stays unseen is given up with a reason. Every node period the
 // robot's latest frame is embedded by 'embed' and offered to callbacks.on_node at the frame's
 // camera pose (eq. 2's novelty test is the caller's). Driven by tick() once per control period
 // from one thread; the caller advances the robot between ticks.
@@ -47,8 +50,14 @@ class ExplorationController {
  private:
   bool offer_node();
   bool select_goal();
+  bool select_frontier_goal(const Costmap& costmap, CellIndex start);
+  bool select_coverage_goal(const Costmap& costmap, CellIndex start);
+  void end_coverage_goal(const std::string& why);
+  void give_up(const CoverageTarget& target, const std::string& reason);
+  double seen_fraction(std::int64_t* reachable) const;
   void drop_goal(bool blacklist);
   bool goal_frontier_remains() const;
+  bool target_seen() const;  // Every cell of the coverage goal's patch was seen.
   bool is_blacklisted(const Eigen::Vector2d& p) const;
   bool navigate(const UnicycleState& state);
   void finish(ExplorationStop stop, const std::string& reason);
@@ -59,6 +68,10 @@ class ExplorationController {
   ExplorationOptions options_;
   ExplorationCallbacks callbacks_;
   GoalNavigator navigator_;
+  // Coverage viewpoints are driven to with the missions' planning margin: the follower stalled
+  // in gaps that frontier goals, planned without it, take.
+  GoalNavigator coverage_navigator_;
+  CameraCoverage coverage_;
   std::chrono::steady_clock::time_point wall_start_ = std::chrono::steady_clock::now();
 
   bool started_ = false;
@@ -69,6 +82,7 @@ class ExplorationController {
   double next_goal_check_s_ = 0.0;
   std::optional<std::uint64_t> last_frame_;  // Sequence of the last frame offered.
   std::optional<Pose2> goal_;
+  std::optional<CoverageTarget> target_;  // The patch a coverage goal looks at.
   std::vector<Eigen::Vector2d> blacklist_;
   std::vector<Frontier> frontiers_;
   ExplorationResult result_;

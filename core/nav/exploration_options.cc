@@ -32,6 +32,7 @@ void ExplorationOptions::validate() const {
   checks.positive(blacklist_radius_m, "blacklist_radius_m");
   checks.positive(progress_period_s, "progress_period_s");
   frontier.validate();
+  coverage.validate();
   navigation.validate();
   if (!navigation.costmap.unknown_is_obstacle) {
     checks.fail("navigation.costmap.unknown_is_obstacle",

@@ -1,6 +1,7 @@
 #ifndef VLPG_CORE_NAV_EXPLORATION_OPTIONS_H_
 #define VLPG_CORE_NAV_EXPLORATION_OPTIONS_H_
 
+#include "core/nav/camera_coverage.h"
 #include "core/nav/frontier_options.h"
 #include "core/nav/goal_navigator_options.h"
 
@@ -13,6 +14,8 @@ struct ExplorationOptions {
   double blacklist_radius_m = 0.5;  // Frontiers whose goal is this near a given-up one are skipped.
   double progress_period_s = 5.0;   // on_progress is called this often, robot time, s, > 0.
   FrontierOptions frontier;         // Frontier clusters and their goals.
+  // Once no frontier is left, viewpoints that let the camera see the free cells it has not.
+  CameraCoverageOptions coverage;
   GoalNavigatorOptions navigation = default_navigation();  // Driving to a frontier's goal.
 
   // Exploration's navigation: any final heading at 0.25 m, a local planner search of 60 + 30

@@ -17,7 +17,12 @@ GoalNavigator::GoalNavigator(Robot& robot, const GoalNavigatorOptions& options)
     : robot_(robot), options_(validated(options)) {}
 
 bool GoalNavigator::start(const Pose2& goal) {
+  return start(goal, options_.follower.goal_heading_tolerance_rad);
+}
+
+bool GoalNavigator::start(const Pose2& goal, double heading_tolerance_rad) {
   goal_ = goal;
+  heading_tolerance_rad_ = heading_tolerance_rad;
   path_.clear();
   follower_.reset();
   turning_ = false;
@@ -68,7 +73,7 @@ GoalNavigatorStep GoalNavigator::tick_cmd_vel(const UnicycleState& state) {
   const WaypointFollowerOptions& f = options_.follower;
   const double to_goal = distance(state.pose, *goal_);
   const double heading_error = angle_difference(state.pose.theta, goal_->theta);
-  if (to_goal <= f.goal_tolerance_m && std::abs(heading_error) <= f.goal_heading_tolerance_rad) {
+  if (to_goal <= f.goal_tolerance_m && std::abs(heading_error) <= heading_tolerance_rad_) {
     status_ = GoalStatus::kReached;
     turning_ = false;
     return {status_, false};

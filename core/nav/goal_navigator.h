@@ -48,6 +48,9 @@ class GoalNavigator {
   // Drives to 'goal' from now on (replacing any goal). Returns false, with failure() and
   // failure_reason() set, when no path was found; the robot is not commanded then.
   bool start(const Pose2& goal);
+  // As above, reached only within 'heading_tolerance_rad' (rad, > 0) of the goal's heading
+  // instead of the follower's tolerance, e.g. a viewpoint that must face what it looks at.
+  bool start(const Pose2& goal, double heading_tolerance_rad);
   // One control cycle towards the goal from 'state' (the robot's): commands the robot while
   // active. Once reached or failed the robot is left to the caller.
   GoalNavigatorStep tick(const UnicycleState& state);
@@ -98,6 +101,7 @@ class GoalNavigator {
   double progress_time_s_ = 0.0;
   int stuck_replans_ = 0;
   bool turning_ = false;
+  double heading_tolerance_rad_ = 0.0;
 };
 
 }  // namespace vlpg

@@ -68,8 +68,8 @@ void write_png(const std::filesystem::path& path, const OccupancyGrid& map,
 
 void print_progress(std::ostream& out, const ExplorationProgress& p) {
   out << "\rexplore: " << std::fixed << std::setprecision(1) << p.explored_m2 << " m^2 explored, "
-      << p.nodes << " nodes, " << p.frontiers << " frontiers, sim " << p.robot_time_s << " s, wall "
-      << p.wall_s << " s   " << std::flush;
+      << p.nodes << " nodes, " << p.frontiers << " frontiers, " << 100.0 * p.seen_fraction
+      << "% seen, sim " << p.robot_time_s << " s, wall " << p.wall_s << " s   " << std::flush;
 }
 
 // 'requested' when it has the clearance, else the nearest cell centre that has it.
@@ -201,6 +201,15 @@ ExploreReport explore_into_store(const std::filesystem::path& world_dir,
            << std::setprecision(1) << r.explored_m2 << " m^2 explored, " << report.nodes_per_100m2
            << " nodes per 100 m^2, sim " << r.robot_time_s << " s, wall " << r.wall_s << " s, "
            << r.driven_m << " m driven, " << r.collisions << " collisions\n"
+           << "explore: camera saw " << 100.0 * r.seen_fraction << "% of "
+           << static_cast<double>(r.reachable_free_cells) * r.known_map.cell_area()
+           << " m^2 of connected free space (" << r.coverage_goals << " coverage viewpoints); "
+           << r.given_up.size() << " patches given up\n";
+  for (const CoverageGap& g : r.given_up) {
+    progress << "explore:   gave up " << std::setprecision(2) << g.area_m2 << " m^2 at ("
+             << g.aim.x() << ", " << g.aim.y() << "): " << g.reason << "\n";
+  }
+  progress << "explore: " << r.reason << "\n"
            << "explore: picture " << report.png.string() << "\n";
   return report;
 }

@@ -145,10 +145,61 @@ TEST(ExplorationControllerTest, ExploresBothRoomsWithoutCollisionAndStops) {
   EXPECT_NEAR(static_cast<double>(r.nodes_offered), r.robot_time_s / options.node_period_s, 2.0);
   EXPECT_EQ(r.trajectory.size(), r.true_trajectory.size());
   EXPECT_FALSE(r.reason.empty());
+  // Camera coverage: what the camera saw is reported, and what it gave up on says why.
+  EXPECT_GT(r.reachable_free_cells, 0);
+  EXPECT_GE(r.seen_fraction, 0.9);
+  EXPECT_LE(r.seen_fraction, 1.0);
+  for (const CoverageGap& g : r.given_up) {
+    EXPECT_FALSE(g.reason.empty());
+    EXPECT_GT(g.area_m2, 0.0);
+  }
   // The east room (past the door at x = 4 m) was visited.
   bool east = false;
   for (const Pose2& p : r.true_trajectory) east = east || p.x > 4.5;
   EXPECT_TRUE(east);
+}
+
+// With a camera range (1 m) well below the mapping sensor's (4 m), frontier exploration leaves
+// free cells unseen by the camera; coverage viewpoints must go and look.
+TEST(ExplorationControllerTest, CoverageDrivesToViewpointsTheFrontiersLeftUnseen) {
+  const World world = two_rooms();
+  const SimEncoder encoder(world.objects, SimEncoderOptions{});
+  ExplorationOptions with;
+  with.coverage.range_m = 1.0;
+  with.coverage.view_distance_m = 0.9;
+  ExplorationOptions without = with;
+  without.coverage.enabled = false;
+  const SimulatedExplorationResult a = explore(world, {1.0, 3.0, 0.0}, encoder, with);
+  const SimulatedExplorationResult b = explore(world, {1.0, 3.0, 0.0}, encoder, without);
+  std::printf("[ two rooms ] coverage on: %.1f%% seen, %lld viewpoints; off: %lld viewpoints\n",
+              100.0 * a.seen_fraction, static_cast<long long>(a.coverage_goals),
+              static_cast<long long>(b.coverage_goals));
+  EXPECT_EQ(b.coverage_goals, 0);
+  EXPECT_GT(a.coverage_goals, 0);
+  EXPECT_GT(a.robot_time_s, b.robot_time_s);
+  EXPECT_GE(a.seen_fraction, 0.8);
+  EXPECT_NE(a.reason.find("no unseen place"), std::string::npos) << a.reason;
+  EXPECT_NE(b.reason.find("coverage off"), std::string::npos) << b.reason;
+}
+
+TEST(CameraCoverageTest, MarksFreeCellsInRangeAndNotBehindWalls) {
+  const World world = two_rooms();
+  CameraCoverageOptions options;
+  options.range_m = 2.0;
+  CameraCoverage coverage(options);
+  // At (3.5, 3) facing east: the wall at x = 4 m (door at y 1.5-2.5) hides the east room there.
+  coverage.mark(world.map, 1, {3.5, 3.0, 0.0}, 0.0);
+  const auto seen_at = [&](double x, double y) {
+    return coverage.seen(world.map.linear_index(*world.map.world_to_cell({x, y})));
+  };
+  EXPECT_TRUE(seen_at(3.8, 3.0));
+  EXPECT_FALSE(seen_at(4.5, 3.0));  // Behind the wall.
+  EXPECT_FALSE(seen_at(3.0, 3.0));  // Behind the camera.
+  EXPECT_FALSE(seen_at(1.0, 3.0));  // Out of range (and behind).
+  // A map of another size starts over.
+  coverage.mark(OccupancyGrid::filled(10, 10, 0.05, Pose2{}, OccupancyGrid::kFree), 1,
+                {0.1, 0.25, 0.0}, 0.0);
+  EXPECT_EQ(coverage.resets(), 1);
 }
 
 TEST(ExplorationControllerTest, StopsAtTheTimeLimit) {

@@ -32,6 +32,27 @@ TEST(ExploreCommandTest, ExploresTheDefaultWorldIntoTheStore) {
       report.png.string().c_str());
 
   EXPECT_EQ(r.stop, ExplorationStop::kNoReachableFrontier);
+  // Issue 18: the nursery (x > 7.2, y > 6.9) behind its open 1.0 m door is mapped through the
+  // door; the camera must look in, or the exploration must say it gave up on it and why.
+  std::printf(
+      "[ two_bedroom_house ] camera saw %.1f%% of the connected free space, %lld coverage "
+      "viewpoints, %zu patches given up\n",
+      100.0 * r.seen_fraction, static_cast<long long>(r.coverage_goals), r.given_up.size());
+  EXPECT_GT(r.reachable_free_cells, 0);
+  EXPECT_GT(r.seen_fraction, 0.85);
+  EXPECT_LE(r.seen_fraction, 1.0);
+  const auto in_nursery = [](const Eigen::Vector2d& p) { return p.x() > 7.2 && p.y() > 6.9; };
+  bool nursery_seen = false;
+  for (const Pose2& p : r.trajectory) nursery_seen = nursery_seen || in_nursery(p.translation());
+  bool nursery_given_up = false;
+  for (const CoverageGap& g : r.given_up) {
+    EXPECT_FALSE(g.reason.empty());
+    if (in_nursery(g.aim)) {
+      nursery_given_up = true;
+      std::printf("[ two_bedroom_house ] nursery given up: %s\n", g.reason.c_str());
+    }
+  }
+  EXPECT_TRUE(nursery_seen || nursery_given_up);
   EXPECT_EQ(r.collisions, 0);
   EXPECT_GT(r.explored_m2, 0.9 * 86.7);  // server/worlds/README.md: 86.7 m^2 free.
   EXPECT_LT(r.wall_s, 60.0);
