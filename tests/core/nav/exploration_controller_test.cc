@@ -63,25 +63,6 @@ World two_rooms() {
   return world;
 }
 
-// Free cells 4-connected to 'start' through free cells of 'map'.
-std::vector<std::int32_t> reachable_free(const OccupancyGrid& map, CellIndex start) {
-  std::vector<std::uint8_t> seen(map.data().size(), 0);
-  std::vector<std::int32_t> cells{map.linear_index(start)};
-  seen[static_cast<std::size_t>(cells[0])] = 1;
-  for (std::size_t i = 0; i < cells.size(); ++i) {
-    const CellIndex c = map.cell_of_index(cells[i]);
-    for (const CellIndex n : {CellIndex{c.x + 1, c.y}, CellIndex{c.x - 1, c.y},
-                              CellIndex{c.x, c.y + 1}, CellIndex{c.x, c.y - 1}}) {
-      if (!map.in_bounds(n) || !map.is_free(n)) continue;
-      const std::int32_t j = map.linear_index(n);
-      if (seen[static_cast<std::size_t>(j)]) continue;
-      seen[static_cast<std::size_t>(j)] = 1;
-      cells.push_back(j);
-    }
-  }
-  return cells;
-}
-
 SimulatedRobotOptions mapping_robot() {
   SimulatedRobotOptions o;
   o.slam = true;
@@ -121,7 +102,7 @@ TEST(ExplorationControllerTest, ExploresBothRoomsWithoutCollisionAndStops) {
   const SimulatedExplorationResult r = explore(world, start, encoder, options, callbacks);
 
   const std::vector<std::int32_t> reachable =
-      reachable_free(world.map, *world.map.world_to_cell(start.translation()));
+      connected_free_cells(world.map, *world.map.world_to_cell(start.translation()));
   std::size_t covered = 0;
   for (const std::int32_t i : reachable) {
     covered += r.known_map.is_free(r.known_map.cell_of_index(i)) ? 1 : 0;
