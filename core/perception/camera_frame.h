@@ -9,19 +9,20 @@
 
 namespace vlpg {
 
-// What a simulator knows about a frame beyond its pixels (the truth a simulated detector
-// reads); real cameras have none.
+// What only a simulator knows about a frame (what the camera really sees, not its pixels). The
+// simulated encoder and detector read their own subtype of it; everything else ignores it, so
+// nothing in the control path depends on ground truth.
 struct PrivilegedView {
   virtual ~PrivilegedView() = default;
 };
 
-// One camera frame and where the robot believed the camera was when it was taken.
+// The robot's latest camera observation.
 struct CameraFrame {
-  std::uint64_t sequence = 0;
-  double stamp_s = 0.0;
-  Pose2 camera_pose;
-  cv::Mat bgr;
-  std::shared_ptr<const PrivilegedView> privileged;
+  std::uint64_t sequence = 0;  // Increases with every new frame of one robot.
+  double stamp_s = 0.0;        // Robot time at capture, s.
+  Pose2 camera_pose;           // The robot's estimate of the camera pose at capture, map frame.
+  cv::Mat bgr;                 // 8-bit BGR; empty when the robot sends no pixels.
+  std::shared_ptr<const PrivilegedView> privileged;  // Simulators only; else null.
 };
 
 }  // namespace vlpg

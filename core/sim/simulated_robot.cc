@@ -5,6 +5,7 @@
 #include "core/geometry/angle.h"
 #include "core/options/option_checks.h"
 #include "core/sim/frame_renderer.h"
+#include "core/sim/sim_camera_view.h"
 
 namespace vlpg {
 
@@ -15,16 +16,26 @@ void SimulatedRobotOptions::validate() const {
   camera.validate();
   detector.validate();
   if (!estimate_offset.is_finite()) checks.fail("estimate_offset", "must be finite");
+  checks.positive(slam_range_m, "slam_range_m");
 }
 
 SimulatedRobot::SimulatedRobot(World world, const Pose2& start,
                                const SimulatedRobotOptions& options)
     : options_(validated(options)),
-      world_(std::make_unique<const World>(std::move(world))),
+      world_(std::make_shared<const World>(std::move(world))),
       camera_(std::make_unique<const ColumnCamera>(*world_, options.camera)),
       detector_(world_->objects, options.detector),
       robot_(world_->map, options.limits, options.robot, start),
-      clock_(options.robot.control_period_s) {}
+      clock_(options.robot.control_period_s) {
+  if (options_.slam) {
+    slam_.emplace(world_->map, options_.slam_range_m);
+    slam_->observe(robot_.pose());
+  }
+}
+
+const OccupancyGrid& SimulatedRobot::occupancy() const {
+  return slam_ ? slam_->known() : world_->map;
+}
 
 UnicycleState SimulatedRobot::state() const {
   UnicycleState state = robot_.state();
@@ -44,6 +55,24 @@ RobotObservation SimulatedRobot::observe(std::string_view object_phrase) {
   return observation;
 }
 
+std::optional<CameraFrame> SimulatedRobot::latest_frame() const {
+  CameraFrame frame;
+  frame.sequence = static_cast<std::uint64_t>(clock_.ticks());
+  frame.stamp_s = clock_.now_s();
+  frame.camera_pose = state().pose;
+  auto privileged = std::make_shared<SimCameraView>();
+  privileged->world = world_;
+  if (options_.frame_pixels) {
+    std::vector<ColumnSpan> spans;
+    privileged->view = camera_->render_view(robot_.pose(), spans);
+    frame.bgr = vlpg::render_frame(privileged->view, spans, *world_);
+  } else {
+    privileged->view = camera_->render_view(robot_.pose());
+  }
+  frame.privileged = std::move(privileged);
+  return frame;
+}
+
 void SimulatedRobot::navigate_to(const Pose2& goal) {
   throw std::logic_error("SimulatedRobot has no navigation stack (capability cmd_vel only); goal " +
                          std::to_string(goal.x) + ", " + std::to_string(goal.y));
@@ -52,6 +81,7 @@ void SimulatedRobot::navigate_to(const Pose2& goal) {
 SimRobotStep SimulatedRobot::step() {
   const SimRobotStep step = robot_.step(command_);
   clock_.advance();
+  if (slam_ && slam_->observe(robot_.pose()) > 0) ++map_version_;
   return step;
 }
 
