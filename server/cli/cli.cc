@@ -15,6 +15,7 @@
 #include "db/graph_store.h"
 #include "server/api/scored_node_json.h"
 #include "server/cli/cli_options.h"
+#include "server/cli/dataset_command.h"
 #include "server/cli/eval_command.h"
 #include "server/cli/explore_command.h"
 #include "server/cli/lattice_survey_run.h"
@@ -149,6 +150,8 @@ int run(const CliOptions& o, std::ostream& out, std::ostream& err) {
            "evaluation (eval --help)\n";
     out << "  vlpg-nav sim-robot --connect ws://HOST:PORT/api/v1/robot ...  the simulated robot "
            "as its own process on the robot link (sim-robot --help)\n";
+    out << "  vlpg-nav dataset render --out DIR [--world DIR] [--frames N] ...  frames with their "
+           "ground truth (dataset --help)\n";
     return 0;
   }
   if (o.command == "version") {
@@ -187,6 +190,7 @@ int run_cli(std::span<const std::string> args, std::ostream& out, std::ostream& 
     if (!args.empty() && args[0] == "serve") return run_serve(args.subspan(1), out, err);
     if (!args.empty() && args[0] == "eval") return run_eval_cli(args.subspan(1), out, err);
     if (!args.empty() && args[0] == "sim-robot") return run_sim_robot(args.subspan(1), out, err);
+    if (!args.empty() && args[0] == "dataset") return run_dataset_cli(args.subspan(1), out, err);
     return run(parse_cli(args), out, err);
   } catch (const UsageError& e) {
     err << "vlpg-nav: " << e.what() << "\n";

@@ -66,10 +66,11 @@ def float32_tensors(state_dict):
     return kept, skipped
 
 
-def write_safetensors(path, tensors):
+def write_safetensors(path, tensors, dtype="F32"):
+    """Writes 'tensors' ((name, little-endian bytes of 'dtype', shape), in order) to 'path'."""
     header, offset = {}, 0
     for name, data, shape in tensors:
-        header[name] = {"dtype": "F32", "shape": shape, "data_offsets": [offset, offset + len(data)]}
+        header[name] = {"dtype": dtype, "shape": shape, "data_offsets": [offset, offset + len(data)]}
         offset += len(data)
     encoded = json.dumps(header, separators=(",", ":")).encode("utf-8")
     encoded += b" " * (-len(encoded) % HEADER_ALIGNMENT)
