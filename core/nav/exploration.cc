@@ -18,7 +18,9 @@
 #include "core/planning/global/theta_star.h"
 #include "core/planning/local/waypoint_follower.h"
 #include "core/sim/column_camera.h"
+#include "core/sim/frame_renderer.h"
 #include "core/sim/sim_clock.h"
+#include "core/sim/sim_encoder.h"
 #include "core/sim/sim_robot.h"
 
 namespace vlpg {
@@ -33,10 +35,11 @@ constexpr double kTimeEpsilonS = 1e-9;
 // One exploration run; run() is called once.
 class Explorer {
  public:
-  Explorer(const World& world, const Pose2& start, const SimEncoder& encoder,
+  Explorer(const World& world, const Pose2& start, const Encoder& encoder,
            const ExplorationOptions& options, const ExplorationCallbacks& callbacks)
       : world_(world),
         encoder_(encoder),
+        sim_encoder_(dynamic_cast<const SimEncoder*>(&encoder)),
         options_(validated(options)),
         callbacks_(callbacks),
         robot_(world.map, options.limits, options.robot, start),
@@ -61,7 +64,8 @@ class Explorer {
   void report_progress();
 
   const World& world_;
-  const SimEncoder& encoder_;
+  const Encoder& encoder_;
+  const SimEncoder* sim_encoder_;  // 'encoder_' when it embeds views rather than frames.
   const ExplorationOptions& options_;
   const ExplorationCallbacks& callbacks_;
   SimRobot robot_;
@@ -175,12 +179,19 @@ void Explorer::refresh_maps(bool force) {
 }
 
 void Explorer::offer_node() {
-  const CameraView view = camera_.render_view(robot_.pose());
-  const std::vector<float> embedding = encoder_.encode_view(
-      view, world_, options_.encoder_seed + static_cast<std::uint64_t>(result_.nodes_offered));
-  ++result_.nodes_offered;
+  const auto offered = static_cast<std::uint64_t>(result_.nodes_offered++);
+  if (!callbacks_.on_node) return;  // Nobody keeps nodes (a baseline's search): skip the encoder.
+  std::vector<float> embedding;
+  if (sim_encoder_ != nullptr) {
+    embedding = sim_encoder_->encode_view(camera_.render_view(robot_.pose()), world_,
+                                          options_.encoder_seed + offered);
+  } else {
+    std::vector<ColumnSpan> spans;
+    const CameraView view = camera_.render_view(robot_.pose(), spans);
+    embedding = encoder_.encode_image(render_frame(view, spans, world_));
+  }
   const NodeInput input{clock_.now_s(), robot_.estimated_pose(), embedding};
-  if (callbacks_.on_node && callbacks_.on_node(input)) ++result_.nodes_inserted;
+  if (callbacks_.on_node(input)) ++result_.nodes_inserted;
 }
 
 bool Explorer::view_says_stop() {
@@ -296,7 +307,7 @@ void Explorer::report_progress() {
 
 }  // namespace
 
-ExplorationResult explore(const World& world, const Pose2& start, const SimEncoder& encoder,
+ExplorationResult explore(const World& world, const Pose2& start, const Encoder& encoder,
                           const ExplorationOptions& options,
                           const ExplorationCallbacks& callbacks) {
   return Explorer(world, start, encoder, options, callbacks).run();

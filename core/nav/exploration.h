@@ -5,7 +5,7 @@
 #include "core/nav/exploration_callbacks.h"
 #include "core/nav/exploration_options.h"
 #include "core/nav/exploration_result.h"
-#include "core/sim/sim_encoder.h"
+#include "core/perception/encoder.h"
 #include "core/sim/world.h"
 
 namespace vlpg {
@@ -16,10 +16,11 @@ namespace vlpg {
 // frontier (path length over the known map's costmap, unknown lethal) along a Theta* path with
 // the waypoint follower, re-planning every replan period, and moves on when the frontier is seen,
 // its goal reached, or the goal is unreachable or stuck (then given up, i.e. blacklisted). Every
-// node period the camera's view from the true pose is encoded by 'encoder' and handed to
-// callbacks.on_node with the estimated pose. Stops when no reachable frontier is left or at
-// max_sim_time_s. Throws std::invalid_argument for bad 'options' or a 'start' in collision.
-ExplorationResult explore(const World& world, const Pose2& start, const SimEncoder& encoder,
+// node period the camera's view from the true pose is encoded by 'encoder' (a SimEncoder embeds
+// the view, any other encoder the rendered frame; not at all without callbacks.on_node) and
+// handed to callbacks.on_node with the estimated pose. Stops when no reachable frontier is left or
+// at max_sim_time_s. Throws std::invalid_argument for bad 'options' or a 'start' in collision.
+ExplorationResult explore(const World& world, const Pose2& start, const Encoder& encoder,
                           const ExplorationOptions& options,
                           const ExplorationCallbacks& callbacks = {});
 
