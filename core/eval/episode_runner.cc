@@ -17,6 +17,7 @@
 #include "core/perception/query_prompt.h"
 #include "core/planning/centering/bbox_depth.h"
 #include "core/sim/column_camera.h"
+#include "core/sim/frame_renderer.h"
 #include "core/sim/sim_detector.h"
 
 namespace vlpg {
@@ -68,14 +69,16 @@ void EpisodeRunnerOptions::validate() const {
 }
 
 EpisodeRunner::EpisodeRunner(const World& world, std::string world_name, const PoseGraph& graph,
-                             const SimEncoder& encoder, const Pose2& nominal_start,
-                             const EpisodeRunnerOptions& options)
+                             const Encoder& encoder, const Pose2& nominal_start,
+                             const EpisodeRunnerOptions& options,
+                             std::shared_ptr<const Detector> frame_detector)
     : world_(world),
       world_name_(std::move(world_name)),
       graph_(graph),
       encoder_(encoder),
       nominal_start_(nominal_start),
-      options_(options) {
+      options_(options),
+      frame_detector_(std::move(frame_detector)) {
   options_.validate();
 }
 
@@ -157,8 +160,8 @@ EpisodeRecord EpisodeRunner::run(const EpisodeSpec& spec) const {
 
 EpisodeRunner::Outcome EpisodeRunner::run_mission(const EpisodeSpec& spec,
                                                   const Scenario& scenario) const {
-  SimulatedRobot robot(scenario.world, scenario.start,
-                       robot_options(scenario, scenario_seed(spec)));
+  SimulatedRobot robot(scenario.world, scenario.start, robot_options(scenario, scenario_seed(spec)),
+                       frame_detector_);
   Outcome out;
   const auto keep_map = [&out](const MissionEvent& event) {
     if (event.probability_map) out.probability_map = event.probability_map;
@@ -179,6 +182,8 @@ EpisodeRunner::Outcome EpisodeRunner::run_frontier(const EpisodeSpec& spec,
   const SimulatedRobotOptions ro = robot_options(scenario, scenario_seed(spec));
   const MissionOptions mission = mission_options_for(spec.method, options_.mission);
   const SimDetector detector(scenario.world.objects, ro.detector);
+  const ColumnCamera camera(scenario.world, ro.camera);  // Paints frames for a frame detector.
+  std::vector<ColumnSpan> spans;
   ExplorationOptions eo = options_.frontier;
   eo.max_sim_time_s = mission.max_duration_s;
   eo.limits = ro.limits;
@@ -189,8 +194,13 @@ EpisodeRunner::Outcome EpisodeRunner::run_frontier(const EpisodeSpec& spec,
   std::optional<std::pair<Detection, Pose2>> found;
   ExplorationCallbacks callbacks;
   callbacks.stop_on_view = [&](const CameraView& view, const Pose2& estimated) {
-    const std::optional<Detection> d =
-        detector.detect_view(view, scenario.world, spec.object, ro.detector_seed + frame++);
+    std::optional<Detection> d;
+    if (frame_detector_) {
+      const CameraView painted = camera.render_view(view.pose, spans);
+      d = frame_detector_->detect(render_frame(painted, spans, scenario.world), spec.object);
+    } else {
+      d = detector.detect_view(view, scenario.world, spec.object, ro.detector_seed + frame++);
+    }
     consecutive = d && d->score >= mission.min_detection_score ? consecutive + 1 : 0;
     if (consecutive >= mission.confirm_detections) found.emplace(*d, estimated);
     return found.has_value();
@@ -226,7 +236,7 @@ EpisodeRunner::Outcome EpisodeRunner::run_frontier(const EpisodeSpec& spec,
                            angle_difference(out.final_pose.theta, estimated.theta)};
   MissionOptions m = mission;
   m.max_duration_s = std::max(1e-3, mission.max_duration_s - explored.sim_time_s);
-  SimulatedRobot robot(scenario.world, out.final_pose, after);
+  SimulatedRobot robot(scenario.world, out.final_pose, after, frame_detector_);
   MissionController controller({nullptr, &world_.map, &encoder_}, robot, spec.object, m);
   controller.start_with_viewpoint(approach);
   drive(controller, robot, out.trajectory, out.path_length_m);

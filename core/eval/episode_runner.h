@@ -2,6 +2,7 @@
 #define VLPG_CORE_EVAL_EPISODE_RUNNER_H_
 
 #include <cstdint>
+#include <memory>
 #include <string>
 
 #include "core/eval/episode_record.h"
@@ -11,7 +12,8 @@
 #include "core/graph/pose_graph.h"
 #include "core/nav/exploration_options.h"
 #include "core/nav/mission_options.h"
-#include "core/sim/sim_encoder.h"
+#include "core/perception/detector.h"
+#include "core/perception/encoder.h"
 #include "core/sim/simulated_robot.h"
 #include "core/sim/world.h"
 
@@ -45,10 +47,13 @@ struct EpisodeSpec {
 // scores the true end pose. run() is const and keeps no state, so threads may share a runner.
 class EpisodeRunner {
  public:
-  // Keeps references to 'world', 'graph' and 'encoder', which must outlive the runner.
+  // Keeps references to 'world', 'graph' and 'encoder' (the graph's), which must outlive the
+  // runner. With a 'frame_detector' (thread-safe) every robot detects in its painted frames
+  // with it; without one, with the simulated detector in its camera views.
   EpisodeRunner(const World& world, std::string world_name, const PoseGraph& graph,
-                const SimEncoder& encoder, const Pose2& nominal_start,
-                const EpisodeRunnerOptions& options);
+                const Encoder& encoder, const Pose2& nominal_start,
+                const EpisodeRunnerOptions& options,
+                std::shared_ptr<const Detector> frame_detector = nullptr);
 
   // Throws ScenarioError when the perturbation cannot be applied for this object and seed.
   EpisodeRecord run(const EpisodeSpec& spec) const;
@@ -62,9 +67,10 @@ class EpisodeRunner {
   const World& world_;
   std::string world_name_;
   const PoseGraph& graph_;
-  const SimEncoder& encoder_;
+  const Encoder& encoder_;
   Pose2 nominal_start_;
   EpisodeRunnerOptions options_;
+  std::shared_ptr<const Detector> frame_detector_;
 };
 
 }  // namespace vlpg

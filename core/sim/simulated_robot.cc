@@ -1,5 +1,6 @@
 #include "core/sim/simulated_robot.h"
 
+#include <utility>
 #include <vector>
 
 #include "core/geometry/angle.h"
@@ -18,11 +19,13 @@ void SimulatedRobotOptions::validate() const {
 }
 
 SimulatedRobot::SimulatedRobot(World world, const Pose2& start,
-                               const SimulatedRobotOptions& options)
+                               const SimulatedRobotOptions& options,
+                               std::shared_ptr<const Detector> frame_detector)
     : options_(validated(options)),
       world_(std::make_unique<const World>(std::move(world))),
       camera_(std::make_unique<const ColumnCamera>(*world_, options.camera)),
       detector_(world_->objects, options.detector),
+      frame_detector_(std::move(frame_detector)),
       robot_(world_->map, options.limits, options.robot, start),
       clock_(options.robot.control_period_s) {}
 
@@ -39,8 +42,13 @@ RobotObservation SimulatedRobot::observe(std::string_view object_phrase) {
   RobotObservation observation;
   observation.stamp_s = clock_.now_s();
   observation.camera_pose = state().pose;
-  observation.detection =
-      detector_.detect_view(view(), *world_, object_phrase, options_.detector_seed + frames_++);
+  if (frame_detector_) {
+    observation.detection = frame_detector_->detect(render_frame(), object_phrase);
+    ++frames_;
+  } else {
+    observation.detection =
+        detector_.detect_view(view(), *world_, object_phrase, options_.detector_seed + frames_++);
+  }
   return observation;
 }
 

@@ -10,6 +10,7 @@
 #include "core/geometry/camera_model.h"
 #include "core/geometry/pose2.h"
 #include "core/nav/robot.h"
+#include "core/perception/detector.h"
 #include "core/planning/unicycle_limits.h"
 #include "core/sim/column_camera.h"
 #include "core/sim/sim_clock.h"
@@ -36,12 +37,15 @@ struct SimulatedRobotOptions {
 
 // The in-process simulated robot behind the Robot interface: the unicycle of SimRobot in a
 // World whose true map is also the map it navigates in, its column camera and the simulated
-// detector. Velocity commands only (capability cmd_vel); step() advances it by one control
-// period with the last command. Owns its World, so perturbed copies can be handed in.
+// detector (or, when given one, a detector of the rendered frames, e.g. CLIP's). Velocity commands
+// only (capability cmd_vel); step() advances it by one control period with the last command. Owns
+// its World, so perturbed copies can be handed in.
 class SimulatedRobot final : public Robot {
  public:
-  // Throws std::invalid_argument for bad options or a 'start' in collision.
-  SimulatedRobot(World world, const Pose2& start, const SimulatedRobotOptions& options);
+  // Throws std::invalid_argument for bad options or a 'start' in collision. A 'frame_detector'
+  // detects in the painted frames instead of the simulated detector in the camera views.
+  SimulatedRobot(World world, const Pose2& start, const SimulatedRobotOptions& options,
+                 std::shared_ptr<const Detector> frame_detector = nullptr);
 
   RobotCapabilities capabilities() const override { return {false, true}; }
   double now_s() const override { return clock_.now_s(); }
@@ -71,6 +75,7 @@ class SimulatedRobot final : public Robot {
   std::unique_ptr<const World> world_;  // On the heap: the camera keeps a reference.
   std::unique_ptr<const ColumnCamera> camera_;
   SimDetector detector_;
+  std::shared_ptr<const Detector> frame_detector_;
   SimRobot robot_;
   SimClock clock_;
   UnicycleCommand command_;

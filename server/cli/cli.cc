@@ -30,7 +30,7 @@ namespace {
 
 struct Session {
   World world;
-  std::unique_ptr<SimEncoder> encoder;  // Encoders are not movable (they own their space).
+  std::shared_ptr<const Encoder> encoder;  // Encoders are not movable (they own their space).
   GraphStore store;
   GraphId graph_id;
   PoseGraph graph;
@@ -52,10 +52,10 @@ FovOptions fov_options(const CliOptions& o) {
 
 Session open_session(const CliOptions& o) {
   World world = load_world(o.world);
-  auto encoder = std::make_unique<SimEncoder>(world.objects, SimEncoderOptions{});
+  Perception perception = make_perception(o.perception, world.objects);
+  std::shared_ptr<const Encoder> encoder = std::move(perception.encoder);
   GraphStore store = GraphStore::open(o.db);
-  store.register_encoder(encoder->id(), encoder->dim(),
-                         "simulated concept encoder (stand-in for CLIP, docs/architecture.md)");
+  store.register_encoder(encoder->id(), encoder->dim(), perception.description);
   const SiteId site = store.ensure_site(o.world.filename().string());
   const GraphId graph_id = store.ensure_graph(site, encoder->id());
   store.save_map(site, "map", world.map);
@@ -64,6 +64,10 @@ Session open_session(const CliOptions& o) {
 }
 
 void build(const CliOptions& o, Session& s, std::ostream& err) {
+  const auto* sim_encoder = dynamic_cast<const SimEncoder*>(s.encoder.get());
+  if (sim_encoder == nullptr) {
+    throw UsageError("survey: the lattice survey embeds camera views; use --perception sim");
+  }
   LatticeSurveyOptions lattice;
   lattice.spacing_m = o.spacing_m;
   const auto start = std::chrono::steady_clock::now();
@@ -71,7 +75,7 @@ void build(const CliOptions& o, Session& s, std::ostream& err) {
   camera.max_range_m = o.fov_range_m;
   const ColumnCamera column_camera(s.world, camera);
   const SurveyStats stats =
-      survey_world(s.world, column_camera, *s.encoder, lattice, s.store, s.graph_id, s.graph,
+      survey_world(s.world, column_camera, *sim_encoder, lattice, s.store, s.graph_id, s.graph,
                    [&err](std::size_t done, std::size_t total) {
                      err << "\rsurvey: " << done << "/" << total << " views ("
                          << (100 * done / total) << "%)" << std::flush;
@@ -87,6 +91,8 @@ int explore(const CliOptions& o, std::ostream& err) {
   ExploreCommandOptions options;
   options.start = o.start;
   options.novelty_eps = o.novelty_eps;
+  options.exploration.max_sim_time_s = o.max_sim_time_s;
+  options.perception = o.perception;
   return run_explore(o.world, o.db, options, err);
 }
 

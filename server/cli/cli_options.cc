@@ -93,6 +93,9 @@ CliOptions parse_cli(std::span<const std::string> args) {
       o.min_samples = parse_int(flag, value, 1);
     } else if (flag == "--range") {
       o.fov_range_m = parse_double(flag, value, 0.0);
+    } else if (flag == "--max-time") {
+      o.max_sim_time_s = parse_double(flag, value, 0.0);
+    } else if (parse_perception_flag(flag, value, o.perception)) {
     } else {
       throw UsageError("unknown flag '" + flag + "'; see --help");
     }
@@ -136,8 +139,9 @@ Flags:
   --range M       camera range of the FOVs in metres (default 4)
   --cluster-eps E DBSCAN eps on (x, y, cos t, sin t) (default 0.75)
   --min-samples N DBSCAN min_samples, the point itself included (default 3)
+  --max-time S    explore: stop after S seconds of robot time (default 1800)
   --json          print query results as JSON
-)";
+)" + perception_usage();
 }
 
 }  // namespace vlpg::server

@@ -10,6 +10,8 @@
 
 #include "core/geometry/pose2.h"
 #include "core/graph/pose_graph.h"
+#include "core/nav/exploration_options.h"
+#include "server/cli/perception_options.h"
 
 namespace vlpg::server {
 
@@ -35,6 +37,9 @@ struct CliOptions {
   int min_samples = 3;         // DBSCAN min_samples (the point itself included).
   bool json = false;           // Print query results as JSON.
   std::optional<Pose2> start;  // explore: start pose (x, y, theta); unset = the default start.
+  // explore: robot time after which exploration stops, s.
+  double max_sim_time_s = ExplorationOptions{}.max_sim_time_s;
+  PerceptionOptions perception;  // Encoder (and detector) of the graph: --perception sim|clip.
 };
 
 // Flag values; each throws UsageError naming 'flag' and the value. A number > 'lo':

@@ -16,7 +16,6 @@
 #include "core/eval/eval_statistics.h"
 #include "core/eval/ground_truth.h"
 #include "core/sim/object_match.h"
-#include "core/sim/sim_encoder.h"
 #include "db/graph_store.h"
 #include "server/cli/cli_options.h"
 #include "server/cli/eval_output.h"
@@ -59,13 +58,13 @@ std::vector<std::string> objects_of(const EvalCommandOptions& o, const World& wo
 }
 
 // The VLPG of the world in 'db', explored first when the file holds none.
-PoseGraph load_or_explore(const EvalCommandOptions& o, const SimEncoder& encoder,
+PoseGraph load_or_explore(const EvalCommandOptions& o, const Perception& perception,
                           std::ostream& progress) {
+  const Encoder& encoder = *perception.encoder;
   bool explored = false;
   const auto open = [&] {
     GraphStore store = GraphStore::open(o.db);
-    store.register_encoder(encoder.id(), encoder.dim(),
-                           "simulated concept encoder (stand-in for CLIP, docs/architecture.md)");
+    store.register_encoder(encoder.id(), encoder.dim(), perception.description);
     const SiteId site = store.ensure_site(world_site_name(o.world));
     const GraphId graph = store.ensure_graph(site, encoder.id());
     PoseGraphOptions g;
@@ -85,6 +84,7 @@ PoseGraph load_or_explore(const EvalCommandOptions& o, const SimEncoder& encoder
   if (graph.size() > 0) return graph;
   ExploreCommandOptions explore;
   explore.start = o.start;
+  explore.perception = o.perception;
   explore_into_store(o.world, o.db, explore, progress);
   return open();
 }
@@ -111,7 +111,7 @@ std::string eval_usage() {
   --jobs J               worker threads (default: the machine's cores)
   --start x,y,theta      nominal start (default as vlpg-nav explore)
   --figures N            per-episode figures written at most (default 40)
-)";
+)" + perception_usage();
 }
 
 EvalCommandOptions parse_eval_options(std::span<const std::string> args) {
@@ -157,6 +157,7 @@ EvalCommandOptions parse_eval_options(std::span<const std::string> args) {
       o.start = parse_pose(flag, value);
     } else if (flag == "--figures") {
       o.max_episode_figures = parse_int(flag, value, 0);
+    } else if (parse_perception_flag(flag, value, o.perception)) {
     } else {
       throw UsageError("eval: unknown flag '" + flag + "'; see vlpg-nav eval --help");
     }
@@ -170,10 +171,11 @@ EvalCommandOptions parse_eval_options(std::span<const std::string> args) {
 std::vector<EpisodeRecord> run_eval(const EvalCommandOptions& o, std::ostream& progress) {
   std::filesystem::create_directories(o.out);
   const World world = load_world(o.world);
-  const SimEncoder encoder(world.objects, SimEncoderOptions{});
-  const PoseGraph graph = load_or_explore(o, encoder, progress);
+  const Perception perception = make_perception(o.perception, world.objects);
+  const PoseGraph graph = load_or_explore(o, perception, progress);
   const Pose2 start = resolve_start(world.map, o.start, o.runner.robot.limits.radius_m);
-  const EpisodeRunner runner(world, world_site_name(o.world), graph, encoder, start, o.runner);
+  const EpisodeRunner runner(world, world_site_name(o.world), graph, *perception.encoder, start,
+                             o.runner, perception.detector);
 
   std::vector<EpisodeSpec> specs;
   for (const std::string& object : objects_of(o, world)) {

@@ -13,6 +13,7 @@
 #include "core/eval/episode_runner.h"
 #include "core/eval/eval_method.h"
 #include "core/eval/scenario.h"
+#include "server/cli/perception_options.h"
 
 namespace vlpg::server {
 
@@ -35,7 +36,9 @@ struct EvalCommandOptions {
   std::optional<Pose2> start;    // Nominal start; default as `vlpg-nav explore`.
   int max_episode_figures = 40;  // Per-episode PNGs written at most.
   EpisodeRunnerOptions runner;   // Everything the episodes are run with.
-  std::string command_line;      // How the run was started, for the report.
+  // The graph's encoder and the missions' detector (sim: camera views; clip: CLIP on frames).
+  PerceptionOptions perception;
+  std::string command_line;  // How the run was started, for the report.
 };
 
 // Parses the eval flags ('args' after "eval"); throws UsageError (server/cli/cli_options.h).

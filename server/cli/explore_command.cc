@@ -120,6 +120,7 @@ void ExploreCommandOptions::validate() const {
   checks.require(batch_nodes >= 1, "batch_nodes", static_cast<double>(batch_nodes), ">= 1");
   checks.require(png_pixels_per_cell >= 1, "png_pixels_per_cell", png_pixels_per_cell, ">= 1");
   exploration.validate();
+  perception.validate();
 }
 
 ExploreReport explore_into_store(const std::filesystem::path& world_dir,
@@ -127,15 +128,15 @@ ExploreReport explore_into_store(const std::filesystem::path& world_dir,
                                  const ExploreCommandOptions& options, std::ostream& progress) {
   options.validate();
   const World world = load_world(world_dir);
-  const auto encoder = std::make_unique<SimEncoder>(world.objects, SimEncoderOptions{});
+  const Perception perception = make_perception(options.perception, world.objects);
+  const Encoder* encoder = perception.encoder.get();
   ExploreReport report;
   report.site = world_site_name(world_dir);
   report.encoder_id = encoder->id();
   report.start = resolve_start(world.map, options.start, options.exploration.limits.radius_m);
 
   GraphStore store = GraphStore::open(db_path);
-  store.register_encoder(encoder->id(), encoder->dim(),
-                         "simulated concept encoder (stand-in for CLIP, docs/architecture.md)");
+  store.register_encoder(encoder->id(), encoder->dim(), perception.description);
   const SiteId site = store.ensure_site(report.site);
   const GraphId graph_id = store.ensure_graph(site, encoder->id());
   PoseGraphOptions graph_options;

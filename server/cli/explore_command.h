@@ -13,6 +13,7 @@
 #include "core/map/occupancy_grid.h"
 #include "core/nav/exploration_options.h"
 #include "core/nav/exploration_result.h"
+#include "server/cli/perception_options.h"
 
 namespace vlpg::server {
 
@@ -26,6 +27,7 @@ struct ExploreCommandOptions {
   std::filesystem::path png;       // The picture; empty means <db>.explore.png.
   int png_pixels_per_cell = 3;     // Picture scale, pixels per map cell, >= 1.
   ExplorationOptions exploration;  // The exploration itself.
+  PerceptionOptions perception;    // The encoder of the graph (sim: camera views; clip: frames).
 
   // Throws std::invalid_argument naming the first field out of range.
   void validate() const;
@@ -43,7 +45,8 @@ struct ExploreReport {
   std::filesystem::path png;
 };
 
-// Loads the world in 'world_dir', explores it with the simulated robot, inserts the novel views
+// Loads the world in 'world_dir', explores it with the simulated robot, embeds its views with
+// options.perception's encoder, inserts the novel views
 // into the VLPG of site <folder name> in the SQLite store at 'db_path' (nodes in batches, with
 // odometry edges between consecutive nodes), saves the known map as "explored" and the true map
 // as "map", and writes a PNG of the known map with the trajectory and the nodes. Progress goes

@@ -240,6 +240,23 @@ class Clip(nn.Module):
 # ---------------------------------------------------------------- data
 
 def load_frames(folders, resolution, patch, split):
+    """load_frames_uncached() of each folder, kept in <folder>/cache_<split>_<R>_<patch>.pt."""
+    parts = []
+    for world, folder in enumerate(folders):
+        path = os.path.join(folder, f"cache_{split}_{resolution}_{patch}.pt")
+        if os.path.exists(path):
+            part = torch.load(path)
+        else:
+            part = load_frames_uncached([folder], resolution, patch, split)
+            torch.save(part, path)
+        part = list(part)
+        part[4] = torch.full_like(part[4], world)
+        parts.append(part)
+    return tuple(torch.cat([p[k] for p in parts]) for k in range(5)) + (
+        [m for p in parts for m in p[5]],)
+
+
+def load_frames_uncached(folders, resolution, patch, split):
     """Images of both views [N, 2, 3, R, R] (uint8), per view and cell the object index + 1 that
     covers most of it with its cover [N, 2, cells], per view the share of each object
     [N, 2, 256], and each frame's world number."""
@@ -290,17 +307,15 @@ def view_of(frame, mask, view, resolution):
 def dominant_cells(mask, grid):
     """Per grid cell (row-major) the most frequent non-zero mask value and its share of the cell."""
     h, w = mask.shape
-    objects = np.zeros(grid * grid, np.int64)
-    cover = np.zeros(grid * grid, np.float32)
-    for gy in range(grid):
-        for gx in range(grid):
-            cell = mask[gy * h // grid:(gy + 1) * h // grid, gx * w // grid:(gx + 1) * w // grid]
-            counts = np.bincount(cell.ravel(), minlength=256)
-            counts[0] = 0
-            best = int(counts.argmax())
-            objects[gy * grid + gx] = best
-            cover[gy * grid + gx] = counts[best] / cell.size
-    return objects, cover
+    rows = np.arange(h) * grid // h
+    cols = np.arange(w) * grid // w
+    cell = (rows[:, None] * grid + cols[None, :]).ravel()
+    counts = np.bincount(cell * 256 + mask.ravel(), minlength=grid * grid * 256)
+    counts = counts.reshape(grid * grid, 256)
+    sizes = counts.sum(axis=1)
+    counts[:, 0] = 0
+    objects = counts.argmax(axis=1)
+    return objects, (counts[np.arange(grid * grid), objects] / sizes).astype(np.float32)
 
 
 def world_phrases(folder):
