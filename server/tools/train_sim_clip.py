@@ -248,7 +248,8 @@ def load_frames(folders, resolution, patch, split):
             part = torch.load(path)
         else:
             part = load_frames_uncached([folder], resolution, patch, split)
-            torch.save(part, path)
+            torch.save(part, path + ".tmp")
+            os.replace(path + ".tmp", path)  # Whole or absent, for a run started meanwhile.
         part = list(part)
         part[4] = torch.full_like(part[4], world)
         parts.append(part)
