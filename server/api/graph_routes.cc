@@ -85,10 +85,11 @@ std::vector<float> node_embedding(const GraphService& graph, const json& body) {
   }
   if (given) return http::embedding_value(*given, "embedding", graph.dim());
   if (!graph.embeds_images()) {
-    throw ApiError(422, "no_image_encoder",
-                   "the service's encoder (" + graph.encoder_id() +
-                       ") cannot embed images; start it with --encoder clip, or post an embedding",
-                   "jpeg");
+    throw ApiError(
+        422, "no_image_encoder",
+        "the service's encoder (" + graph.encoder_id() +
+            ") cannot embed images; start it with --perception clip, or post an embedding",
+        "jpeg");
   }
   const auto bytes = http::base64_decode(http::string_value(*jpeg, "jpeg"));
   if (!bytes) throw ApiError(422, "invalid_value", "jpeg is not valid base64", "jpeg");

@@ -39,8 +39,8 @@ void check_tokenizer_fit(const ClipEncoder& encoder, const std::filesystem::path
 
 std::shared_ptr<const ClipEncoder> load_clip(const PerceptionOptions& o) {
   ClipEncoderOptions clip;
-  clip.weights = o.clip_weights.empty() ? shipped_model_dir() / kWeightsFile : o.clip_weights;
-  clip.vocab = o.clip_vocab.empty() ? shipped_model_dir() / kVocabFile : o.clip_vocab;
+  clip.weights = clip_weights_or_shipped(o.clip_weights);
+  clip.vocab = clip_vocab_or_shipped(o.clip_vocab);
   clip.model.num_threads = o.clip_threads;
   std::shared_ptr<const ClipEncoder> encoder;
   try {
@@ -78,6 +78,14 @@ std::filesystem::path shipped_model_dir() {
     if (std::filesystem::exists(installed / kWeightsFile, error)) return installed;
   }
   return std::filesystem::path(VLPG_SOURCE_DIR) / "server" / "models" / "sim_clip";
+}
+
+std::filesystem::path clip_weights_or_shipped(const std::filesystem::path& weights) {
+  return weights.empty() ? shipped_model_dir() / kWeightsFile : weights;
+}
+
+std::filesystem::path clip_vocab_or_shipped(const std::filesystem::path& vocab) {
+  return vocab.empty() ? shipped_model_dir() / kVocabFile : vocab;
 }
 
 Perception make_perception(const PerceptionOptions& o, const std::vector<WorldObject>& objects) {

@@ -48,6 +48,10 @@ Perception make_perception(const PerceptionOptions& options,
 // installed, else the source tree's server/models/sim_clip; never the working directory.
 std::filesystem::path shipped_model_dir();
 
+// 'weights' / 'vocab', or when empty the shipped model's file of that kind.
+std::filesystem::path clip_weights_or_shipped(const std::filesystem::path& weights);
+std::filesystem::path clip_vocab_or_shipped(const std::filesystem::path& vocab);
+
 // Applies '--perception', '--clip-weights', '--clip-vocab', '--clip-threads' or
 // '--clip-min-peak' with 'value' to 'options'. Returns false for any other flag; throws
 // UsageError for a bad value.

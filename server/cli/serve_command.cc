@@ -83,12 +83,14 @@ MissionServiceOptions mission_options(const ServeOptions& options, const GraphSe
 }
 
 // The robot missions drive: whichever connects at /api/v1/robot with 'link', else the
-// in-process simulator in 'world'. 'world' must outlive the driver.
-std::unique_ptr<robot::RobotDriver> mission_robot(const World& world,
+// in-process simulator in the graph's world (detecting with the graph's frame detector, if
+// any). 'graph' must outlive the driver.
+std::unique_ptr<robot::RobotDriver> mission_robot(const GraphService& graph,
                                                   const MissionServiceOptions& m,
                                                   robot::RobotLink* link) {
-  if (link) return std::make_unique<robot::RemoteRobotDriver>(*link, world.map);
-  return std::make_unique<robot::SimRobotDriver>(world, m.start, m.robot, m.sim_rate);
+  if (link) return std::make_unique<robot::RemoteRobotDriver>(*link, graph.world().map);
+  return std::make_unique<robot::SimRobotDriver>(graph.world(), m.start, m.robot, m.sim_rate,
+                                                 graph.frame_detector());
 }
 
 void register_mission_metrics(http::MetricsRegistry& metrics, MissionService& missions) {
@@ -111,7 +113,7 @@ int serve(const ServeOptions& options, http::JsonLog& log) {
                         {"web_root", options.web_root.string()},
                         {"auth", options.token.empty() ? "none" : "bearer"},
                         {"robot", options.robot},
-                        {"encoder", options.encoder}});
+                        {"perception", options.perception}});
   auto hub =
       std::make_shared<http::StreamHub>(http::StreamHubOptions{options.ws_event_queue_limit});
   std::unique_ptr<GraphService> graph;
@@ -155,8 +157,8 @@ int serve(const ServeOptions& options, http::JsonLog& log) {
   const MissionServiceOptions mission = mission_options(options, *graph);
   // The world is the simulator's, and the truth of a simulated remote robot that reports its
   // true pose; a real robot reports none, so nothing is scored.
-  MissionService missions(mission_robot(graph->world(), mission, link.get()),
-                          mission_hooks(*graph, log), hub, log, mission,
+  MissionService missions(mission_robot(*graph, mission, link.get()), mission_hooks(*graph, log),
+                          hub, log, mission,
                           std::make_unique<WorldGroundTruth>(graph->world(), mission.robot.camera));
   register_mission_routes(router, missions);
   register_robot_routes(router, missions, link.get());

@@ -21,9 +21,10 @@ double validated_rate(double sim_rate) {
 }  // namespace
 
 SimRobotDriver::SimRobotDriver(World world, const Pose2& start,
-                               const SimulatedRobotOptions& options, double sim_rate)
+                               const SimulatedRobotOptions& options, double sim_rate,
+                               std::shared_ptr<const Detector> frame_detector)
     : encoder_(world.objects, SimEncoderOptions{}),
-      robot_(std::move(world), start, options),
+      robot_(std::move(world), start, options, std::move(frame_detector)),
       sim_rate_(validated_rate(sim_rate)),
       next_wall_(SteadyClock::now()) {}
 

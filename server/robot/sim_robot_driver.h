@@ -3,8 +3,10 @@
 
 #include <chrono>
 #include <condition_variable>
+#include <memory>
 #include <mutex>
 
+#include "core/perception/detector.h"
 #include "core/sim/sim_encoder.h"
 #include "core/sim/simulated_robot.h"
 #include "server/robot/robot_driver.h"
@@ -16,9 +18,10 @@ namespace vlpg::server::robot {
 class SimRobotDriver final : public RobotDriver {
  public:
   // The views offered to the VLPG are embedded by the simulated encoder of 'world''s objects.
+  // A 'frame_detector' detects in the painted frames (CLIP); null: the simulated detector.
   // Throws std::invalid_argument for bad options, a 'start' in collision or sim_rate <= 0.
   SimRobotDriver(World world, const Pose2& start, const SimulatedRobotOptions& options,
-                 double sim_rate);
+                 double sim_rate, std::shared_ptr<const Detector> frame_detector = nullptr);
 
   const char* mode() const override { return "sim"; }
   Robot& robot() override { return robot_; }

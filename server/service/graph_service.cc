@@ -6,9 +6,11 @@
 
 #include "core/graph/graph_error.h"
 #include "core/perception/clip/clip_encoder.h"
+#include "core/perception/clip_frame_detector.h"
 #include "core/perception/query_prompt.h"
 #include "server/api/pose_json.h"
 #include "server/cli/explore_command.h"
+#include "server/cli/perception_options.h"
 #include "server/world/world_json.h"
 
 namespace vlpg::server {
@@ -30,15 +32,25 @@ std::string site_name(const std::filesystem::path& world_dir) {
 }
 
 std::shared_ptr<const Encoder> make_encoder(const ServeOptions& options, const World& world) {
-  if (options.encoder == "clip") {
+  if (options.perception == "clip") {
     ClipEncoderOptions clip;
-    clip.weights = options.clip_weights;
-    clip.vocab = options.clip_vocab;
+    clip.weights = clip_weights_or_shipped(options.clip_weights);
+    clip.vocab = clip_vocab_or_shipped(options.clip_vocab);
     clip.model.num_threads = options.clip_threads;
     clip.model.text_heads = options.clip_text_heads;
     return std::make_shared<const ClipEncoder>(clip);
   }
   return std::make_shared<const SimEncoder>(world.objects, SimEncoderOptions{});
+}
+
+// MaskCLIP boxes on the simulated robot's frames with CLIP, as `vlpg-nav eval --perception clip`
+// detects; null with the simulated encoder (the robot's own detector reads its views).
+std::shared_ptr<const Detector> make_frame_detector(const std::shared_ptr<const Encoder>& encoder) {
+  auto clip = std::dynamic_pointer_cast<const ClipEncoder>(encoder);
+  if (!clip) return nullptr;
+  ClipDetectorOptions options;
+  options.min_peak_similarity = PerceptionOptions{}.clip_min_peak_similarity;
+  return std::make_shared<const ClipFrameDetector>(std::move(clip), options);
 }
 
 }  // namespace
@@ -47,7 +59,8 @@ GraphService::GraphService(const ServeOptions& options, std::shared_ptr<http::St
     : hub_(std::move(hub)),
       world_(load_world(options.world)),
       encoder_(make_encoder(options, world_)),
-      embeds_images_(options.encoder == "clip"),
+      frame_detector_(make_frame_detector(encoder_)),
+      embeds_images_(options.perception == "clip"),
       encoder_id_(encoder_->id()),
       other_prompt_(encoder_->encode_text(other_prompt())),
       site_name_(site_name(options.world)) {
@@ -121,7 +134,8 @@ void GraphService::refuse_other_encoders_graph() {
 
 std::vector<float> GraphService::embed_image(const cv::Mat& image) const {
   if (!embeds_images_) {
-    throw std::logic_error("the simulated encoder cannot embed camera frames (use --encoder clip)");
+    throw std::logic_error(
+        "the simulated encoder cannot embed camera frames (use --perception clip)");
   }
   return encoder_->encode_image(image);
 }

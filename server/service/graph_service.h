@@ -17,6 +17,7 @@
 #include "core/graph/pose_graph.h"
 #include "core/graph/viewpoint_query.h"
 #include "core/map/occupancy_grid.h"
+#include "core/perception/detector.h"
 #include "core/perception/encoder.h"
 #include "core/sim/sim_encoder.h"
 #include "core/sim/world.h"
@@ -66,6 +67,8 @@ class GraphService {
   // Whether embed_image() works: with CLIP, not with the simulated encoder (it embeds what the
   // simulator knows a view holds, not pixels).
   bool embeds_images() const { return embeds_images_; }
+  // The detector of the simulated robot's frames with CLIP; null with the simulated encoder.
+  const std::shared_ptr<const Detector>& frame_detector() const { return frame_detector_; }
   // 'image' (8-bit BGR) embedded by the graph's encoder. Throws std::logic_error when
   // !embeds_images().
   std::vector<float> embed_image(const cv::Mat& image) const;
@@ -121,6 +124,7 @@ class GraphService {
   std::shared_ptr<http::StreamHub> hub_;
   World world_;
   std::shared_ptr<const Encoder> encoder_;
+  std::shared_ptr<const Detector> frame_detector_;
   bool embeds_images_ = false;  // CLIP: camera frames can be embedded; the simulator's: no.
   std::string encoder_id_;
   std::vector<float> other_prompt_;  // "A photo of something else".

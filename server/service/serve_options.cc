@@ -200,14 +200,16 @@ std::vector<Setting> settings() {
               "missions that may wait behind the running one; more get 409"),
       boolean("next_cluster_fallback", &O::next_cluster_fallback,
               "missions try the next-ranked VLPG cluster when local search fails"),
-      text("encoder", &O::encoder,
-           "sim: the simulated concept encoder; clip: CLIP from clip_weights and clip_vocab"),
+      text("perception", &O::perception,
+           "sim: the simulated encoder and detector; clip: CLIP on camera frames"),
+      text("encoder", &O::perception, "older name of perception"),
       text("clip_weights", &O::clip_weights,
-           "encoder=clip: the weights, .safetensors with openai/CLIP's names"),
-      text("clip_vocab", &O::clip_vocab, "encoder=clip: CLIP's bpe_simple_vocab_16e6.txt.gz"),
-      integer("clip_threads", &O::clip_threads, "encoder=clip: threads of one forward pass"),
+           "perception=clip: .safetensors with openai/CLIP's names; empty: the shipped model"),
+      text("clip_vocab", &O::clip_vocab,
+           "perception=clip: CLIP's BPE merges list; empty: the one shipped with the model"),
+      integer("clip_threads", &O::clip_threads, "perception=clip: threads of one forward pass"),
       integer("clip_text_heads", &O::clip_text_heads,
-              "encoder=clip: text attention heads; 0 infers width / 64 as openai/CLIP does"),
+              "perception=clip: text attention heads; 0 infers width / 64 as openai/CLIP does"),
       text("robot", &O::robot,
            "sim: the in-process simulated robot; remote: a robot connects at /api/v1/robot"),
       real("robot_timeout_s", &O::robot_timeout_s,
@@ -333,12 +335,8 @@ void ServeOptions::validate() const {
   if (!(explore_max_sim_time_s > 0.0)) reject("explore_max_sim_time_s", "must be > 0");
   if (!(sim_rate > 0.0 && sim_rate <= 1000.0)) reject("sim_rate", "must be in (0, 1000]");
   if (mission_queue_limit < 0) reject("mission_queue_limit", "must be >= 0");
-  if (encoder != "sim" && encoder != "clip") {
-    reject("encoder", "must be sim or clip, got '" + encoder + "'");
-  }
-  if (encoder == "clip") {
-    if (clip_weights.empty()) reject("clip_weights", "is required with encoder clip");
-    if (clip_vocab.empty()) reject("clip_vocab", "is required with encoder clip");
+  if (perception != "sim" && perception != "clip") {
+    reject("perception", "must be sim or clip, got '" + perception + "'");
   }
   if (clip_threads < 1 || clip_threads > 64) reject("clip_threads", "must be in [1, 64]");
   if (clip_text_heads < 0 || clip_text_heads > 64) reject("clip_text_heads", "must be in [0, 64]");

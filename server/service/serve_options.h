@@ -51,9 +51,11 @@ struct ServeOptions {
   double sim_rate = 1.0;        // Simulated robot seconds per wall second, > 0 (1: real time).
   int mission_queue_limit = 4;  // Missions that may wait behind the running one, >= 0.
   bool next_cluster_fallback = true;  // Missions try the next-ranked cluster (ours), or not.
-  std::string encoder = "sim";        // "sim": the simulated concept encoder; "clip": CLIP weights.
-  std::filesystem::path clip_weights;  // encoder=clip: .safetensors (openai/CLIP names).
-  std::filesystem::path clip_vocab;    // encoder=clip: bpe_simple_vocab_16e6.txt.gz.
+  // "sim": the simulated concept encoder and detector; "clip": CLIP (graph, queries and the
+  // simulated robot's detections on its frames). Config key "encoder" is its older name.
+  std::string perception = "sim";
+  std::filesystem::path clip_weights;  // perception=clip: .safetensors; empty: shipped sim_clip.
+  std::filesystem::path clip_vocab;    // perception=clip: BPE merges list; empty: shipped.
   int clip_threads = 1;                // encoder=clip: threads of one forward pass, 1..64.
   int clip_text_heads = 0;    // encoder=clip: text attention heads; 0: width / 64 (openai's rule).
   std::string robot = "sim";  // "sim": the in-process simulated robot; "remote": the robot link.

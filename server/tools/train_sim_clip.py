@@ -239,15 +239,15 @@ class Clip(nn.Module):
 
 # ---------------------------------------------------------------- data
 
-def load_frames(folders, resolution, patch, split):
-    """load_frames_uncached() of each folder, kept in <folder>/cache_<split>_<R>_<patch>.pt."""
+def load_frames(folders, resolution, patch, split, max_frames):
+    """load_frames_uncached() of each folder, kept in <folder>/cache_<split>_<R>_<patch>_<N>.pt."""
     parts = []
     for world, folder in enumerate(folders):
-        path = os.path.join(folder, f"cache_{split}_{resolution}_{patch}.pt")
+        path = os.path.join(folder, f"cache_{split}_{resolution}_{patch}_{max_frames}.pt")
         if os.path.exists(path):
             part = torch.load(path)
         else:
-            part = load_frames_uncached([folder], resolution, patch, split)
+            part = load_frames_uncached([folder], resolution, patch, split, max_frames)
             torch.save(part, path + ".tmp")
             os.replace(path + ".tmp", path)  # Whole or absent, for a run started meanwhile.
         part = list(part)
@@ -257,7 +257,7 @@ def load_frames(folders, resolution, patch, split):
         [m for p in parts for m in p[5]],)
 
 
-def load_frames_uncached(folders, resolution, patch, split):
+def load_frames_uncached(folders, resolution, patch, split, max_frames):
     """Images of both views [N, 2, 3, R, R] (uint8), per view and cell the object index + 1 that
     covers most of it with its cover [N, 2, cells], per view the share of each object
     [N, 2, 256], and each frame's world number."""
@@ -266,9 +266,9 @@ def load_frames_uncached(folders, resolution, patch, split):
     for world, folder in enumerate(folders):
         with open(os.path.join(folder, "labels.jsonl")) as f:
             labels = [json.loads(line) for line in f]
+        labels = [label for label in labels if label["split"] == split]
+        labels = labels[::max(1, len(labels) // max_frames)][:max_frames]  # Spread over both sources.
         for label in labels:
-            if label["split"] != split:
-                continue
             frame = Image.open(os.path.join(folder, label["frame"])).convert("RGB")
             mask = np.asarray(Image.open(os.path.join(folder, label["mask"])))
             views, objs, covers, view_shares = [], [], [], []
@@ -476,18 +476,21 @@ def main():
     p.add_argument("--vocab", required=True, help="bpe_simple_vocab_16e6.txt.gz")
     p.add_argument("--seed", type=int, default=1)
     p.add_argument("--minutes", type=float, default=35.0, help="wall-time budget of the steps")
-    p.add_argument("--max-steps", type=int, default=100000)
+    p.add_argument("--max-steps", type=int, default=100000,
+                   help="step budget; with a large --minutes the run is reproducible")
     p.add_argument("--threads", type=int, default=1)
     p.add_argument("--batch", type=int, default=32)
+    p.add_argument("--train-frames", type=int, default=1500, help="per world, spread evenly")
+    p.add_argument("--test-frames", type=int, default=300, help="per world, spread evenly")
     p.add_argument("--phrases-per-batch", type=int, default=24)
-    p.add_argument("--lr", type=float, default=1e-3)
+    p.add_argument("--lr", type=float, default=2e-3)
     p.add_argument("--resolution", type=int, default=128)
     p.add_argument("--patch", type=int, default=16)
-    p.add_argument("--vision-width", type=int, default=128)
-    p.add_argument("--vision-layers", type=int, default=4)
-    p.add_argument("--text-width", type=int, default=128)
-    p.add_argument("--text-layers", type=int, default=3)
-    p.add_argument("--embed-dim", type=int, default=128)
+    p.add_argument("--vision-width", type=int, default=64)
+    p.add_argument("--vision-layers", type=int, default=3)
+    p.add_argument("--text-width", type=int, default=64)
+    p.add_argument("--text-layers", type=int, default=2)
+    p.add_argument("--embed-dim", type=int, default=64)
     p.add_argument("--present-share", type=float, default=0.02)
     p.add_argument("--dense-cover", type=float, default=0.3)
     p.add_argument("--dense-scale", type=float, default=10.0)
@@ -504,7 +507,7 @@ def main():
     tokenizer = Tokenizer(a.vocab)
     vocab = Vocabulary(a.data)
     world_names = torch.stack([vocab.names(f) for f in a.data])
-    train = load_frames(a.data, a.resolution, a.patch, "train")
+    train = load_frames(a.data, a.resolution, a.patch, "train", a.train_frames)
     print(f"{len(train[0])} training frames, {len(vocab.phrases)} phrases, "
           f"{len(vocab.categories)} categories, loaded in {time.time() - started:.0f} s",
           flush=True)
@@ -520,7 +523,9 @@ def main():
     budget_s, warmup = a.minutes * 60.0, 100
     train_start, step = time.time(), 0
     while step < a.max_steps and time.time() - train_start < budget_s:
-        progress = (time.time() - train_start) / budget_s
+        # The schedule follows whichever budget runs out first: with --max-steps and a large
+        # --minutes it follows the steps only, and a run is reproducible on any machine.
+        progress = max((time.time() - train_start) / budget_s, step / a.max_steps)
         lr = a.lr * min(1.0, (step + 1) / warmup) * 0.5 * (1 + math.cos(math.pi * min(progress, 1)))
         for group in opt.param_groups:
             group["lr"] = lr
@@ -542,7 +547,7 @@ def main():
     report = {"steps": step, "train_wall_s": round(train_s, 1), "threads": a.threads,
               "bytes": size, "args": vars(a), "held_out": {}}
     for folder in a.data + a.test_data:
-        held = load_frames([folder], a.resolution, a.patch, "test")
+        held = load_frames([folder], a.resolution, a.patch, "test", a.test_frames)
         present, absent = evaluate(model, vocab, tokenizer, held, vocab.names(folder))
         report["held_out"][folder] = {"frames": len(held[0]), "p_gt_0.9_at_5pct": present,
                                       "p_lt_0.1_absent": absent}

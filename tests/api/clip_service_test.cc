@@ -39,7 +39,7 @@ class ClipServiceTest : public ::testing::Test {
   ServerProcess::Config clip_config() const {
     return {dir_.path() / "clip.sqlite",
             {},
-            {"--encoder", "clip", "--clip-weights", kWeights, "--clip-vocab", kVocab,
+            {"--perception", "clip", "--clip-weights", kWeights, "--clip-vocab", kVocab,
              "--clip-text-heads", "2"},  // The tiny model's (its width 32 / 64 would be 0).
             {}};
   }
@@ -128,14 +128,18 @@ TEST_F(ClipServiceTest, TheSimulatedEncoderRefusesFramesAndClipNeedsItsFiles) {
     EXPECT_EQ(r.json()["error"]["code"], "no_image_encoder");
     EXPECT_EQ(r.json()["error"]["field"], "jpeg");
   }
-  ServerProcess no_vocab(
-      {dir_.path() / "clip.sqlite", {}, {"--encoder", "clip", "--clip-weights", kWeights}, {}},
-      ServerProcess::NoWait{});
-  EXPECT_EQ(no_vocab.wait_exit(), 2);
+  // A vocab file that is not CLIP's merges list (the older flag name still selects CLIP).
+  ServerProcess not_merges({dir_.path() / "clip.sqlite",
+                            {},
+                            {"--encoder", "clip", "--clip-weights", kWeights, "--clip-vocab",
+                             std::string(VLPG_SOURCE_DIR) + "/server/models/sim_clip/LICENSE"},
+                            {}},
+                           ServerProcess::NoWait{});
+  EXPECT_EQ(not_merges.wait_exit(), 2);
   ServerProcess missing(
       {dir_.path() / "clip.sqlite",
        {},
-       {"--encoder", "clip", "--clip-weights", kWeights + ".missing", "--clip-vocab", kVocab},
+       {"--perception", "clip", "--clip-weights", kWeights + ".missing", "--clip-vocab", kVocab},
        {}},
       ServerProcess::NoWait{});
   EXPECT_EQ(missing.wait_exit(), 2);
