@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <fstream>
 #include <iomanip>
 #include <map>
@@ -61,11 +62,18 @@ double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
 }
 
+// CPU time of the calling thread, s: on a loaded machine wall time measures the neighbours.
+double thread_cpu_s() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
+
 // Running sums of the figures; finish() turns them into a DatasetScore.
 struct Tally {
   int present = 0, present_hits = 0, absent = 0, absent_hits = 0, recalled = 0, false_pos = 0;
   int images = 0, detections = 0;
-  double iou_sum = 0.0, image_s = 0.0, detect_s = 0.0;
+  double iou_sum = 0.0, image_s = 0.0, detect_s = 0.0, image_cpu_s = 0.0, detect_cpu_s = 0.0;
   std::vector<double> centre_errors;
 };
 
@@ -109,6 +117,8 @@ DatasetScore finish(const Tally& t, int frames, int categories) {
   s.false_positives_per_frame = ratio(t.false_pos, frames);
   s.encode_image_ms = 1e3 * ratio(t.image_s, t.images);
   s.detect_ms = 1e3 * ratio(t.detect_s, t.detections);
+  s.encode_image_cpu_ms = 1e3 * ratio(t.image_cpu_s, t.images);
+  s.detect_cpu_ms = 1e3 * ratio(t.detect_cpu_s, t.detections);
   return s;
 }
 
@@ -161,7 +171,9 @@ DatasetScore score_dataset(const DatasetScoreOptions& o, std::ostream& progress)
           {b[0].get<double>(), b[1].get<double>(), b[2].get<double>(), b[3].get<double>()});
     }
     const Clock::time_point image_start = Clock::now();
+    const double image_cpu = thread_cpu_s();
     const std::vector<float> image = encoder.encode_image(frame);
+    t.image_cpu_s += thread_cpu_s() - image_cpu;
     t.image_s += seconds_since(image_start);
     ++t.images;
     for (const auto& [c, text] : prompts) {
@@ -176,7 +188,9 @@ DatasetScore score_dataset(const DatasetScoreOptions& o, std::ostream& progress)
       (s > 0.0 ? t.present : t.absent) += 1;
       (s > 0.0 ? t.present_hits : t.absent_hits) += (s > 0.0 ? p > 0.9 : p < 0.1) ? 1 : 0;
       const Clock::time_point detect_start = Clock::now();
+      const double detect_cpu = thread_cpu_s();
       const std::optional<Detection> d = perception.detector->detect(frame, c);
+      t.detect_cpu_s += thread_cpu_s() - detect_cpu;
       t.detect_s += seconds_since(detect_start);
       ++t.detections;
       score_detection(d, s > 0.0 ? boxes[c] : std::vector<Box>{}, t);
@@ -205,9 +219,10 @@ std::string format_dataset_score(const DatasetScore& s, const DatasetScoreOption
       << "| mean IoU (present cases) | " << s.mean_iou << " |\n"
       << "| false positives per frame (absent categories) | " << s.false_positives_per_frame
       << " |\n"
-      << "| image embedding, ms per frame (" << o.perception.clip_threads << " thread) | "
-      << s.encode_image_ms << " |\n"
-      << "| detection, ms per frame and phrase | " << s.detect_ms << " |\n";
+      << "| image embedding, ms per frame (" << o.perception.clip_threads
+      << " thread): CPU / wall | " << s.encode_image_cpu_ms << " / " << s.encode_image_ms << " |\n"
+      << "| detection, ms per frame and phrase: CPU / wall | " << s.detect_cpu_ms << " / "
+      << s.detect_ms << " |\n";
   return out.str();
 }
 

@@ -39,6 +39,8 @@ struct DatasetScore {
   double false_positives_per_frame = 0.0;  // Boxes returned for absent categories.
   double encode_image_ms = 0.0;            // Mean wall time of one image embedding.
   double detect_ms = 0.0;                  // Mean wall time of one detection (text cached).
+  double encode_image_cpu_ms = 0.0;        // The same as the thread's CPU time (what a free
+  double detect_cpu_ms = 0.0;              // core would take; wall time counts neighbours).
 };
 
 // Scores the model of options.perception on the frames of options.frames (see DatasetScore);
