@@ -70,14 +70,16 @@ void EpisodeRunnerOptions::validate() const {
 }
 
 EpisodeRunner::EpisodeRunner(const World& world, std::string world_name, const PoseGraph& graph,
-                             const SimEncoder& encoder, const Pose2& nominal_start,
-                             const EpisodeRunnerOptions& options)
+                             const Encoder& encoder, const Pose2& nominal_start,
+                             const EpisodeRunnerOptions& options,
+                             std::shared_ptr<const Detector> frame_detector)
     : world_(world),
       world_name_(std::move(world_name)),
       graph_(graph),
       encoder_(encoder),
       nominal_start_(nominal_start),
-      options_(options) {
+      options_(options),
+      frame_detector_(std::move(frame_detector)) {
   options_.validate();
 }
 
@@ -159,8 +161,8 @@ EpisodeRecord EpisodeRunner::run(const EpisodeSpec& spec) const {
 
 EpisodeRunner::Outcome EpisodeRunner::run_mission(const EpisodeSpec& spec,
                                                   const Scenario& scenario) const {
-  SimulatedRobot robot(scenario.world, scenario.start,
-                       robot_options(scenario, scenario_seed(spec)));
+  SimulatedRobot robot(scenario.world, scenario.start, robot_options(scenario, scenario_seed(spec)),
+                       frame_detector_);
   Outcome out;
   const auto keep_map = [&out](const MissionEvent& event) {
     if (event.probability_map) out.probability_map = event.probability_map;
@@ -179,8 +181,8 @@ EpisodeRunner::Outcome EpisodeRunner::run_mission(const EpisodeSpec& spec,
 EpisodeRunner::Outcome EpisodeRunner::run_frontier(const EpisodeSpec& spec,
                                                    const Scenario& scenario) const {
   SimulatedRobotOptions ro = robot_options(scenario, scenario_seed(spec));
-  ro.slam = true;  // Exploring: the robot maps with its range sensor.
-  ro.frame_pixels = false;
+  ro.slam = true;                                // Exploring: the robot maps with its range sensor.
+  ro.frame_pixels = frame_detector_ != nullptr;  // Only a frame detector needs the painting.
   const MissionOptions mission = mission_options_for(spec.method, options_.mission);
   const SimDetector detector(scenario.world.objects, ro.detector);
   ExplorationOptions eo = options_.frontier;
@@ -190,10 +192,16 @@ EpisodeRunner::Outcome EpisodeRunner::run_frontier(const EpisodeSpec& spec,
   std::optional<std::pair<Detection, Pose2>> found;
   ExplorationCallbacks callbacks;
   callbacks.stop_on_frame = [&](const CameraFrame& frame) {
-    const SimCameraView* view = sim_view_of(frame);
-    if (view == nullptr) return false;
-    const std::optional<Detection> d = detector.detect_view(view->view, *view->world, spec.object,
-                                                            ro.detector_seed + frame_index++);
+    std::optional<Detection> d;
+    if (frame_detector_) {
+      if (frame.bgr.empty()) return false;
+      d = frame_detector_->detect(frame.bgr, spec.object);
+    } else {
+      const SimCameraView* view = sim_view_of(frame);
+      if (view == nullptr) return false;
+      d = detector.detect_view(view->view, *view->world, spec.object,
+                               ro.detector_seed + frame_index++);
+    }
     consecutive = d && d->score >= mission.min_detection_score ? consecutive + 1 : 0;
     if (consecutive >= mission.confirm_detections) found.emplace(*d, frame.camera_pose);
     return found.has_value();
@@ -231,7 +239,7 @@ EpisodeRunner::Outcome EpisodeRunner::run_frontier(const EpisodeSpec& spec,
                            angle_difference(out.final_pose.theta, estimated.theta)};
   MissionOptions m = mission;
   m.max_duration_s = std::max(1e-3, mission.max_duration_s - explored.robot_time_s);
-  SimulatedRobot robot(scenario.world, out.final_pose, after);
+  SimulatedRobot robot(scenario.world, out.final_pose, after, frame_detector_);
   MissionController controller({nullptr, &world_.map, &encoder_}, robot, spec.object, m);
   controller.start_with_viewpoint(approach);
   drive(controller, robot, out.trajectory, out.path_length_m);

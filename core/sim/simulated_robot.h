@@ -10,6 +10,7 @@
 #include "core/geometry/camera_model.h"
 #include "core/geometry/pose2.h"
 #include "core/nav/robot.h"
+#include "core/perception/detector.h"
 #include "core/planning/unicycle_limits.h"
 #include "core/sim/column_camera.h"
 #include "core/sim/exploration_map.h"
@@ -45,13 +46,15 @@ struct SimulatedRobotOptions {
 
 // The in-process simulated robot behind the Robot interface: the unicycle of SimRobot in a
 // World whose true map (or, with slam, the map its range sensor built) is the map it navigates
-// in, its column camera and the simulated detector. Velocity commands only (capability cmd_vel);
-// step() advances it by one control period with the last command. Owns its World, so perturbed
-// copies can be handed in.
+// in, its column camera and the simulated detector (or, when given one, a detector of the painted
+// frames, e.g. CLIP's). Velocity commands only (capability cmd_vel); step() advances it by one
+// control period with the last command. Owns its World, so perturbed copies can be handed in.
 class SimulatedRobot final : public Robot {
  public:
-  // Throws std::invalid_argument for bad options or a 'start' in collision.
-  SimulatedRobot(World world, const Pose2& start, const SimulatedRobotOptions& options);
+  // Throws std::invalid_argument for bad options or a 'start' in collision. A 'frame_detector'
+  // detects in the painted frames instead of the simulated detector in the camera views.
+  SimulatedRobot(World world, const Pose2& start, const SimulatedRobotOptions& options,
+                 std::shared_ptr<const Detector> frame_detector = nullptr);
 
   RobotCapabilities capabilities() const override { return {false, true}; }
   double now_s() const override { return clock_.now_s(); }
@@ -85,6 +88,7 @@ class SimulatedRobot final : public Robot {
   std::shared_ptr<const World> world_;  // On the heap: the camera and frames keep it.
   std::unique_ptr<const ColumnCamera> camera_;
   SimDetector detector_;
+  std::shared_ptr<const Detector> frame_detector_;
   SimRobot robot_;
   SimClock clock_;
   std::optional<ExplorationMap> slam_;  // With options.slam only.

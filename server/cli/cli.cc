@@ -19,6 +19,7 @@
 #include "db/graph_store.h"
 #include "server/api/viewpoint_query_json.h"
 #include "server/cli/cli_options.h"
+#include "server/cli/dataset_command.h"
 #include "server/cli/eval_command.h"
 #include "server/cli/explore_command.h"
 #include "server/cli/lattice_survey_run.h"
@@ -39,6 +40,15 @@ class CommandError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// The world and its graph opened for writing: `survey`.
+struct Session {
+  World world;
+  std::shared_ptr<const Encoder> encoder;  // Encoders are not movable (they own their space).
+  GraphStore store;
+  GraphId graph_id;
+  PoseGraph graph;
+};
+
 PoseGraphOptions graph_options(const CliOptions& o, const Encoder& encoder) {
   PoseGraphOptions g;
   g.encoder_id = encoder.id();
@@ -47,21 +57,12 @@ PoseGraphOptions graph_options(const CliOptions& o, const Encoder& encoder) {
   return g;
 }
 
-// The world and its graph opened for writing: `survey`.
-struct Session {
-  World world;
-  std::unique_ptr<SimEncoder> encoder;  // Encoders are not movable (they own their space).
-  GraphStore store;
-  GraphId graph_id;
-  PoseGraph graph;
-};
-
 Session open_session(const CliOptions& o) {
   World world = load_world(o.world);
-  auto encoder = std::make_unique<SimEncoder>(world.objects, SimEncoderOptions{});
+  Perception perception = make_perception(o.perception, world.objects);
+  std::shared_ptr<const Encoder> encoder = std::move(perception.encoder);
   GraphStore store = GraphStore::open(o.db);
-  store.register_encoder(encoder->id(), encoder->dim(),
-                         "simulated concept encoder (stand-in for CLIP, docs/architecture.md)");
+  store.register_encoder(encoder->id(), encoder->dim(), perception.description);
   const SiteId site = store.ensure_site(world_site_name(o.world));
   const GraphId graph_id = store.ensure_graph(site, encoder->id());
   store.save_map(site, "map", world.map);
@@ -72,7 +73,7 @@ Session open_session(const CliOptions& o) {
 // The world and its graph read from an existing file, no writer opened: `query`, `demo`.
 struct QueryGraph {
   World world;
-  std::unique_ptr<SimEncoder> encoder;
+  std::shared_ptr<const Encoder> encoder;
   PoseGraph graph;
 };
 
@@ -84,7 +85,7 @@ QueryGraph open_for_query(const CliOptions& o, bool log_open) {
                        o.db.string() + "` (or run `vlpg-nav demo`)");
   }
   World world = load_world(o.world);
-  auto encoder = std::make_unique<SimEncoder>(world.objects, SimEncoderOptions{});
+  std::shared_ptr<const Encoder> encoder = make_perception(o.perception, world.objects).encoder;
   GraphStoreOptions store_options;
   store_options.log_open = log_open;
   GraphStore store = GraphStore::open_read_only(o.db, store_options);
@@ -95,6 +96,10 @@ QueryGraph open_for_query(const CliOptions& o, bool log_open) {
 }
 
 void build(const CliOptions& o, Session& s, std::ostream& err) {
+  const auto* sim_encoder = dynamic_cast<const SimEncoder*>(s.encoder.get());
+  if (sim_encoder == nullptr) {
+    throw UsageError("survey: the lattice survey embeds camera views; use --perception sim");
+  }
   LatticeSurveyOptions lattice;
   lattice.spacing_m = o.spacing_m;
   const auto start = std::chrono::steady_clock::now();
@@ -102,7 +107,7 @@ void build(const CliOptions& o, Session& s, std::ostream& err) {
   camera.max_range_m = o.fov_range_m;
   const ColumnCamera column_camera(s.world, camera);
   const SurveyStats stats =
-      survey_world(s.world, column_camera, *s.encoder, lattice, s.store, s.graph_id, s.graph,
+      survey_world(s.world, column_camera, *sim_encoder, lattice, s.store, s.graph_id, s.graph,
                    [&err](std::size_t done, std::size_t total) {
                      err << "\rsurvey: " << done << "/" << total << " views ("
                          << (100 * done / total) << "%)" << std::flush;
@@ -118,6 +123,8 @@ int explore(const CliOptions& o, std::ostream& err) {
   ExploreCommandOptions options;
   options.start = o.start;
   options.novelty_eps = o.novelty_eps;
+  options.exploration.max_robot_time_s = o.max_sim_time_s;
+  options.perception = o.perception;
   return run_explore(o.world, o.db, options, err);
 }
 
@@ -224,6 +231,7 @@ int run_cli(std::span<const std::string> args, std::ostream& out, std::ostream& 
     if (!args.empty() && args[0] == "serve") return run_serve(args.subspan(1), out, err);
     if (!args.empty() && args[0] == "eval") return run_eval_cli(args.subspan(1), out, err);
     if (!args.empty() && args[0] == "sim-robot") return run_sim_robot(args.subspan(1), out, err);
+    if (!args.empty() && args[0] == "dataset") return run_dataset_cli(args.subspan(1), out, err);
     return run(parse_cli(args), out, err);
   } catch (const UsageError& e) {
     err << "vlpg-nav: " << e.what() << "\n";

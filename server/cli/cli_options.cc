@@ -47,9 +47,11 @@ namespace {
 
 // Whether 'flag' is one of the flags with a value that 'command' takes.
 bool takes_value(const std::string& command, const std::string& flag) {
-  static constexpr std::array<std::string_view, 10> kCommon = {
-      "--world", "--start",   "--db",          "--object",      "--k",
-      "--eps",   "--spacing", "--cluster-eps", "--min-samples", "--range"};
+  static constexpr std::array<std::string_view, 16> kCommon = {
+      "--world",        "--start",      "--db",           "--object",      "--k",
+      "--eps",          "--spacing",    "--cluster-eps",  "--min-samples", "--range",
+      "--max-time",     "--perception", "--clip-weights", "--clip-vocab",  "--clip-threads",
+      "--clip-min-peak"};
   if (flag == "--spec" || flag == "--out" || flag == "--seeds") return command == "world";
   return std::find(kCommon.begin(), kCommon.end(), flag) != kCommon.end();
 }
@@ -127,6 +129,9 @@ CliOptions parse_cli(std::span<const std::string> args) {
       o.min_samples = parse_int(flag, value, 1);
     } else if (flag == "--range") {
       o.fov_range_m = parse_double(flag, value, 0.0);
+    } else if (flag == "--max-time") {
+      o.max_sim_time_s = parse_double(flag, value, 0.0);
+    } else if (parse_perception_flag(flag, value, o.perception)) {
     } else {
       throw UsageError("unknown flag " + flag + "; see --help");
     }
@@ -185,8 +190,9 @@ Flags of demo, explore, survey and query:
   --range M       camera range of the FOVs in metres (default 4)
   --cluster-eps E DBSCAN eps on (x, y, cos t, sin t) (default 0.75)
   --min-samples N DBSCAN min_samples, the point itself included (default 3)
+  --max-time S    explore: stop after S seconds of robot time (default 1800)
   --json          print query results as JSON, the shape of POST /api/v1/viewpoints
-)";
+)" + perception_usage();
 }
 
 }  // namespace vlpg::server

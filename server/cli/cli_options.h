@@ -11,6 +11,8 @@
 
 #include "core/geometry/pose2.h"
 #include "core/graph/pose_graph.h"
+#include "core/nav/exploration_options.h"
+#include "server/cli/perception_options.h"
 #include "server/service/serve_options.h"
 
 namespace vlpg::server {
@@ -30,10 +32,10 @@ struct CliOptions {
   std::filesystem::path out;     // world generate / suite: the folder to write.
   std::uint64_t first_seed = 0;  // world suite --seeds FIRST-LAST.
   std::uint64_t last_seed = 0;
-  bool seeds_given = false;                   // world suite: --seeds was passed.
-  std::filesystem::path db = kDefaultDbFile;  // SQLite file holding the graph.
-  std::vector<std::string> objects;           // Object phrases to query.
-  int top_k = 20;                             // Nodes kept after scoring.
+  bool seeds_given = false;                             // world suite: --seeds was passed.
+  std::filesystem::path db = kDefaultDbFile;            // SQLite file holding the graph.
+  std::vector<std::string> objects;                     // Object phrases to query.
+  int top_k = 20;                                       // Nodes kept after scoring.
   double novelty_eps = PoseGraphOptions{}.novelty_eps;  // Paper eq. 2 threshold.
   double spacing_m = 0.35;                              // Survey lattice spacing, metres.
   double fov_range_m = 4.0;                             // Camera range for FOVs.
@@ -41,6 +43,9 @@ struct CliOptions {
   int min_samples = 3;         // DBSCAN min_samples (the point itself included).
   bool json = false;           // Print query results as JSON.
   std::optional<Pose2> start;  // explore: start pose (x, y, theta); unset = the default start.
+  // explore: robot time after which exploration stops, s.
+  double max_sim_time_s = ExplorationOptions{}.max_sim_time_s;
+  PerceptionOptions perception;  // Encoder (and detector) of the graph: --perception sim|clip.
 };
 
 // Flag values; each throws UsageError naming 'flag' and the value. A number > 'lo':

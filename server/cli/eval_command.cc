@@ -88,13 +88,13 @@ std::vector<std::string> evaluable_objects(const EvalCommandOptions& o, const Wo
 namespace {
 
 // The VLPG of the world in 'db', explored first when the file holds none.
-PoseGraph load_or_explore(const EvalCommandOptions& o, const SimEncoder& encoder,
+PoseGraph load_or_explore(const EvalCommandOptions& o, const Perception& perception,
                           std::ostream& progress) {
+  const Encoder& encoder = *perception.encoder;
   bool explored = false;
   const auto open = [&] {
     GraphStore store = GraphStore::open(o.db);
-    store.register_encoder(encoder.id(), encoder.dim(),
-                           "simulated concept encoder (stand-in for CLIP, docs/architecture.md)");
+    store.register_encoder(encoder.id(), encoder.dim(), perception.description);
     const SiteId site = store.ensure_site(world_site_name(o.world));
     const GraphId graph = store.ensure_graph(site, encoder.id());
     PoseGraphOptions g;
@@ -114,6 +114,7 @@ PoseGraph load_or_explore(const EvalCommandOptions& o, const SimEncoder& encoder
   if (graph.size() > 0) return graph;
   ExploreCommandOptions explore;
   explore.start = o.start;
+  explore.perception = o.perception;
   explore_into_store(o.world, o.db, explore, progress);
   return open();
 }
@@ -145,7 +146,7 @@ std::string eval_usage() {
                          (SAE per method over worlds, per object size and height class)
   --split S              held_out (default, seeds >= 1000), training (seeds < 1000) or all
   --max-worlds N         the first N worlds of the split (default 0: all)
-)";
+)" + perception_usage();
 }
 
 EvalCommandOptions parse_eval_options(std::span<const std::string> args) {
@@ -200,6 +201,7 @@ EvalCommandOptions parse_eval_options(std::span<const std::string> args) {
       o.max_worlds = parse_int(flag, value, 0);
     } else if (flag == "--figures") {
       o.max_episode_figures = parse_int(flag, value, 0);
+    } else if (parse_perception_flag(flag, value, o.perception)) {
     } else {
       throw UsageError("eval: unknown flag '" + flag + "'; see vlpg-nav eval --help");
     }
@@ -216,10 +218,11 @@ EvalCommandOptions parse_eval_options(std::span<const std::string> args) {
 std::vector<EpisodeRecord> run_eval(const EvalCommandOptions& o, std::ostream& progress) {
   std::filesystem::create_directories(o.out);
   const World world = load_world(o.world);
-  const SimEncoder encoder(world.objects, SimEncoderOptions{});
-  const PoseGraph graph = load_or_explore(o, encoder, progress);
+  const Perception perception = make_perception(o.perception, world.objects);
+  const PoseGraph graph = load_or_explore(o, perception, progress);
   const Pose2 start = resolve_start(world.map, o.start, o.runner.robot.limits.radius_m);
-  const EpisodeRunner runner(world, world_site_name(o.world), graph, encoder, start, o.runner);
+  const EpisodeRunner runner(world, world_site_name(o.world), graph, *perception.encoder, start,
+                             o.runner, perception.detector);
 
   std::vector<EpisodeSpec> specs;
   std::vector<std::string> unfindable;

@@ -14,6 +14,7 @@
 #include "core/eval/eval_method.h"
 #include "core/eval/scenario.h"
 #include "core/sim/world.h"
+#include "server/cli/perception_options.h"
 #include "server/service/install_paths.h"
 
 namespace vlpg::server {
@@ -42,6 +43,8 @@ struct EvalCommandOptions {
   std::filesystem::path suite;
   std::string split = "held_out";
   int max_worlds = 0;
+  // The graph's encoder and the missions' detector (sim: camera views; clip: CLIP on frames).
+  PerceptionOptions perception;
   std::string command_line;  // How the run was started, for the report.
 };
 

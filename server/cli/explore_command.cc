@@ -15,6 +15,7 @@
 #include "core/map/distance_field.h"
 #include "core/nav/exploration_controller.h"
 #include "core/options/option_checks.h"
+#include "core/perception/frame_embedding.h"
 #include "core/sim/sim_encoder.h"
 #include "core/sim/sim_frame_embedding.h"
 #include "db/graph_store.h"
@@ -130,6 +131,7 @@ void ExploreCommandOptions::validate() const {
   exploration.validate();
   robot.validate();
   if (!robot.slam) checks.fail("robot.slam", "must be true: exploration needs the robot's own map");
+  perception.validate();
 }
 
 ExploreReport explore_into_store(const std::filesystem::path& world_dir,
@@ -137,15 +139,15 @@ ExploreReport explore_into_store(const std::filesystem::path& world_dir,
                                  const ExploreCommandOptions& options, std::ostream& progress) {
   options.validate();
   const World world = load_world(world_dir);
-  const auto encoder = std::make_unique<SimEncoder>(world.objects, SimEncoderOptions{});
+  const Perception perception = make_perception(options.perception, world.objects);
+  const Encoder* encoder = perception.encoder.get();
   ExploreReport report;
   report.site = world_site_name(world_dir);
   report.encoder_id = encoder->id();
   report.start = resolve_start(world.map, options.start, options.robot.limits.radius_m);
 
   GraphStore store = GraphStore::open(db_path);
-  store.register_encoder(encoder->id(), encoder->dim(),
-                         "simulated concept encoder (stand-in for CLIP, docs/architecture.md)");
+  store.register_encoder(encoder->id(), encoder->dim(), perception.description);
   const SiteId site = store.ensure_site(report.site);
   const GraphId graph_id = store.ensure_graph(site, encoder->id());
   PoseGraphOptions graph_options;
@@ -177,8 +179,15 @@ ExploreReport explore_into_store(const std::filesystem::path& world_dir,
   callbacks.on_progress = [&](const ExplorationProgress& p) { print_progress(progress, p); };
   progress << "explore: " << report.site << " from (" << report.start.x << ", " << report.start.y
            << ", " << report.start.theta << ") into " << db_path.string() << "\n";
-  SimulatedRobot robot(world, report.start, options.robot);
-  ExplorationController controller(robot, sim_view_embedding(*encoder, options.encoder_seed),
+  // The simulated encoder reads the frame's privileged view; any other (CLIP) the painted pixels.
+  const auto* sim_encoder = dynamic_cast<const SimEncoder*>(encoder);
+  SimulatedRobotOptions robot_options = options.robot;
+  robot_options.frame_pixels = sim_encoder == nullptr;
+  SimulatedRobot robot(world, report.start, robot_options);
+  ExplorationController controller(robot,
+                                   sim_encoder
+                                       ? sim_view_embedding(*sim_encoder, options.encoder_seed)
+                                       : pixel_embedding(*encoder),
                                    options.exploration, callbacks);
   report.exploration = run_exploration(controller, robot);
   pending.flush(store, graph_id);

@@ -12,8 +12,10 @@
 #include "core/graph/pose_graph.h"
 #include "core/map/occupancy_grid.h"
 #include "core/nav/exploration_options.h"
+#include "core/nav/exploration_result.h"
 #include "core/sim/simulated_exploration.h"
 #include "core/sim/simulated_robot.h"
+#include "server/cli/perception_options.h"
 
 namespace vlpg::server {
 
@@ -33,6 +35,7 @@ struct ExploreCommandOptions {
   std::uint64_t encoder_seed = 7;  // Seeds the encoder noise of frame k as encoder_seed + k.
 
   static SimulatedRobotOptions exploring_robot();
+  PerceptionOptions perception;  // The encoder of the graph (sim: camera views; clip: frames).
 
   // Throws std::invalid_argument naming the first field out of range.
   void validate() const;
@@ -50,7 +53,8 @@ struct ExploreReport {
   std::filesystem::path png;
 };
 
-// Loads the world in 'world_dir', explores it with the simulated robot, inserts the novel views
+// Loads the world in 'world_dir', explores it with the simulated robot, embeds its views with
+// options.perception's encoder, inserts the novel views
 // into the VLPG of site <folder name> in the SQLite store at 'db_path' (nodes in batches, with
 // odometry edges between consecutive nodes), saves the known map as "explored" and the true map
 // as "map", and writes a PNG of the known map with the trajectory and the nodes. Progress goes

@@ -92,19 +92,22 @@ MissionServiceOptions mission_options(const ServeOptions& options, const GraphSe
 }
 
 // The robot missions drive: the ROS 2 robot behind 'ros2', whichever connects at
-// /api/v1/robot with 'link', else the in-process simulator in 'world'. 'world' and 'ros2' must
-// outlive the driver.
-std::unique_ptr<robot::RobotDriver> mission_robot(const World& world,
+// /api/v1/robot with 'link', else the in-process simulator in the graph's world (detecting with
+// the graph's frame detector, if any). 'graph' and 'ros2' must outlive the driver.
+std::unique_ptr<robot::RobotDriver> mission_robot(const GraphService& graph,
                                                   const MissionServiceOptions& m,
                                                   robot::RobotLink* link,
                                                   robot::ros2::Ros2Link* ros2,
                                                   const robot::ros2::Ros2Options& ros2_options) {
-  // No detector here yet: a ROS 2 robot's boxes come from its detections topic.
+  // A ROS 2 robot's frames are detected by the graph's frame detector (CLIP) when there is one,
+  // else its boxes come from its detections topic.
   if (ros2) {
-    return std::make_unique<robot::ros2::Ros2RobotDriver>(*ros2, world.map, nullptr, ros2_options);
+    return std::make_unique<robot::ros2::Ros2RobotDriver>(
+        *ros2, graph.world().map, graph.frame_detector().get(), ros2_options);
   }
-  if (link) return std::make_unique<robot::RemoteRobotDriver>(*link, world.map);
-  return std::make_unique<robot::SimRobotDriver>(world, m.start, m.robot, m.sim_rate);
+  if (link) return std::make_unique<robot::RemoteRobotDriver>(*link, graph.world().map);
+  return std::make_unique<robot::SimRobotDriver>(graph.world(), m.start, m.robot, m.sim_rate,
+                                                 graph.frame_detector());
 }
 
 void register_mission_metrics(http::MetricsRegistry& metrics, MissionService& missions) {
@@ -174,7 +177,7 @@ int serve(const ServeOptions& options, http::JsonLog& log) {
                         {"web_root", options.web_root.string()},
                         {"auth", options.token.empty() ? "none" : "bearer"},
                         {"robot", options.robot},
-                        {"encoder", options.encoder}});
+                        {"perception", options.perception}});
   // Bind first: a busy port fails now, not after a first-start exploration; meanwhile
   // /healthz answers 503 "exploring". The service's server takes the port over below.
   http::HttpServerOptions http_options = server_options(options);
@@ -212,7 +215,7 @@ int serve(const ServeOptions& options, http::JsonLog& log) {
   const MissionServiceOptions mission = mission_options(options, *graph);
   // The world is the simulator's, and the truth of a simulated remote robot that reports its
   // true pose; a real robot reports none, so nothing is scored.
-  MissionService missions(mission_robot(graph->world(), mission, link.get(), ros2_link.get(), ros2),
+  MissionService missions(mission_robot(*graph, mission, link.get(), ros2_link.get(), ros2),
                           mission_hooks(*graph, log), hub, log, mission,
                           std::make_unique<WorldGroundTruth>(graph->world(), mission.robot.camera));
   register_mission_routes(router, missions);
