@@ -30,10 +30,10 @@ struct CliOptions {
   std::filesystem::path out;     // world generate / suite: the folder to write.
   std::uint64_t first_seed = 0;  // world suite --seeds FIRST-LAST.
   std::uint64_t last_seed = 0;
-  bool seeds_given = false;                   // world suite: --seeds was passed.
-  std::filesystem::path db = kDefaultDbFile;  // SQLite file holding the graph.
-  std::vector<std::string> objects;           // Object phrases to query.
-  int top_k = 20;                             // Nodes kept after scoring.
+  bool seeds_given = false;                             // world suite: --seeds was passed.
+  std::filesystem::path db = kDefaultDbFile;            // SQLite file holding the graph.
+  std::vector<std::string> objects;                     // Object phrases to query.
+  int top_k = 20;                                       // Nodes kept after scoring.
   double novelty_eps = PoseGraphOptions{}.novelty_eps;  // Paper eq. 2 threshold.
   double spacing_m = 0.35;                              // Survey lattice spacing, metres.
   double fov_range_m = 4.0;                             // Camera range for FOVs.
