@@ -44,7 +44,7 @@ struct CliOptions {
   bool json = false;           // Print query results as JSON.
   std::optional<Pose2> start;  // explore: start pose (x, y, theta); unset = the default start.
   // explore: robot time after which exploration stops, s.
-  double max_sim_time_s = ExplorationOptions{}.max_sim_time_s;
+  double max_sim_time_s = ExplorationOptions{}.max_robot_time_s;
   PerceptionOptions perception;  // Encoder (and detector) of the graph: --perception sim|clip.
 };
 

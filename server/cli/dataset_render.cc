@@ -13,7 +13,10 @@
 
 #include "core/geometry/angle.h"
 #include "core/map/distance_field.h"
-#include "core/nav/exploration.h"
+#include "core/nav/exploration_controller.h"
+#include "core/sim/sim_frame_embedding.h"
+#include "core/sim/simulated_exploration.h"
+#include "core/sim/simulated_robot.h"
 #include "core/options/option_checks.h"
 #include "core/sim/column_camera.h"
 #include "core/sim/frame_renderer.h"
@@ -58,19 +61,25 @@ std::vector<CellIndex> reachable_cells(const OccupancyGrid& map, const Pose2& st
 }
 
 std::vector<FramePose> frame_poses(const DatasetRenderOptions& o, const World& world) {
-  const ExplorationOptions exploration;
-  const Pose2 start = resolve_start(world.map, std::nullopt, exploration.limits.radius_m);
+  const SimulatedRobotOptions robot = ExploreCommandOptions::exploring_robot();
+  const double radius_m = robot.limits.radius_m;
+  const Pose2 start = resolve_start(world.map, std::nullopt, radius_m);
   std::mt19937_64 rng(o.seed);
   const int along = static_cast<int>(std::lround(o.trajectory_fraction * o.frames));
   std::vector<FramePose> poses;
   if (along > 0) {
+    // Frontier exploration of the simulated robot, as `vlpg-nav explore` drives it.
     const SimEncoder encoder(world.objects, SimEncoderOptions{});
-    const std::vector<Pose2> trajectory = explore(world, start, encoder, exploration).trajectory;
+    SimulatedRobot explorer_robot(world, start, robot);
+    ExplorationController explorer(explorer_robot, sim_view_embedding(encoder, 7),
+                                   ExplorationOptions{}, ExplorationCallbacks{});
+    const std::vector<Pose2> trajectory =
+        run_exploration(explorer, explorer_robot).true_trajectory;
     std::uniform_int_distribution<size_t> pick(0, trajectory.size() - 1);
     for (int i = 0; i < along; ++i) poses.push_back({trajectory[pick(rng)], "trajectory"});
   }
   const std::vector<CellIndex> cells =
-      reachable_cells(world.map, start, exploration.limits.radius_m);
+      reachable_cells(world.map, start, radius_m);
   std::uniform_int_distribution<size_t> pick(0, cells.size() - 1);
   std::uniform_real_distribution<double> jitter(-0.5, 0.5), heading(-kPi, kPi);
   while (static_cast<int>(poses.size()) < o.frames) {

@@ -27,7 +27,7 @@ TEST(ClipPathTest, ExploresPartOfTheHouseAndFindsAnObjectWithAMission) {
   const std::filesystem::path db = dir.file("clip.db");
   ExploreCommandOptions explore;
   explore.perception.kind = "clip";
-  explore.exploration.max_sim_time_s = kExploreSeconds;
+  explore.exploration.max_robot_time_s = kExploreSeconds;
   explore.png = dir.file("explore.png");
   std::ostringstream progress;
   const ExploreReport report = explore_into_store(kDefaultWorld, db, explore, progress);
