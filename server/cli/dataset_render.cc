@@ -14,13 +14,13 @@
 #include "core/geometry/angle.h"
 #include "core/map/distance_field.h"
 #include "core/nav/exploration_controller.h"
-#include "core/sim/sim_frame_embedding.h"
-#include "core/sim/simulated_exploration.h"
-#include "core/sim/simulated_robot.h"
 #include "core/options/option_checks.h"
 #include "core/sim/column_camera.h"
 #include "core/sim/frame_renderer.h"
 #include "core/sim/sim_encoder.h"
+#include "core/sim/sim_frame_embedding.h"
+#include "core/sim/simulated_exploration.h"
+#include "core/sim/simulated_robot.h"
 #include "server/cli/explore_command.h"
 #include "server/world/world_json.h"
 
@@ -73,13 +73,11 @@ std::vector<FramePose> frame_poses(const DatasetRenderOptions& o, const World& w
     SimulatedRobot explorer_robot(world, start, robot);
     ExplorationController explorer(explorer_robot, sim_view_embedding(encoder, 7),
                                    ExplorationOptions{}, ExplorationCallbacks{});
-    const std::vector<Pose2> trajectory =
-        run_exploration(explorer, explorer_robot).true_trajectory;
+    const std::vector<Pose2> trajectory = run_exploration(explorer, explorer_robot).true_trajectory;
     std::uniform_int_distribution<size_t> pick(0, trajectory.size() - 1);
     for (int i = 0; i < along; ++i) poses.push_back({trajectory[pick(rng)], "trajectory"});
   }
-  const std::vector<CellIndex> cells =
-      reachable_cells(world.map, start, radius_m);
+  const std::vector<CellIndex> cells = reachable_cells(world.map, start, radius_m);
   std::uniform_int_distribution<size_t> pick(0, cells.size() - 1);
   std::uniform_real_distribution<double> jitter(-0.5, 0.5), heading(-kPi, kPi);
   while (static_cast<int>(poses.size()) < o.frames) {

@@ -18,9 +18,11 @@ namespace {
 const std::filesystem::path kDefaultWorld =
     std::filesystem::path(VLPG_SOURCE_DIR) / "server/worlds/two_bedroom_house";
 constexpr double kExploreSeconds = 60.0;  // Robot time: the hallway and the rooms off it.
-// In the living room, off the hallway; seed 1 finds it with the shipped model (of the objects
-// tried, sofa and coffee table were found after this exploration; see docs/sim_clip_model.md).
-constexpr char kObject[] = "sofa";
+// In the living room, off the hallway; seed 1 finds it with the shipped model. Of the objects
+// tried after this exploration with the shared navigator (heading arrival), coffee table,
+// television and bed were found; sofa, bar stool, stove and refrigerator were not: the shipped
+// model's detector is under-trained (recall about 0.5, docs/sim_clip_model.md).
+constexpr char kObject[] = "coffee table";
 
 TEST(ClipPathTest, ExploresPartOfTheHouseAndFindsAnObjectWithAMission) {
   vlpg::testing::TempDir dir;
