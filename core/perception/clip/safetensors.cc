@@ -254,6 +254,7 @@ float half_to_float(uint16_t h) {
 // Decodes 'count' little-endian elements of 'dtype' at 'data' into float32.
 std::vector<float> decode(const std::string& dtype, const char* data, int64_t count) {
   std::vector<float> values(static_cast<size_t>(count));
+  if (count == 0) return values;  // An empty tensor: no bytes to read (memcpy of null is UB).
   if (dtype == "F32") {
     std::memcpy(values.data(), data, values.size() * sizeof(float));  // Little-endian host.
     return values;
