@@ -194,7 +194,7 @@ std::vector<EpisodeRecord> read_episodes_jsonl(const std::filesystem::path& path
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
     try {
       records.push_back(episode_from_json(json::parse(line)));
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) {
       throw EvalFileError(path, number, "(line)", std::string("is not valid JSON: ") + e.what());
     } catch (const EvalFileError& e) {
       throw EvalFileError(path, number, e.field(), e.message());

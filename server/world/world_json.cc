@@ -65,7 +65,7 @@ json parse_world_file(const std::filesystem::path& path) {
   if (!in) throw WorldFileError(path, "(file)", "cannot be opened");
   try {
     return json::parse(in);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, or out_of_range for a number past a double.
     throw WorldFileError(path, "(file)", std::string("is not valid JSON: ") + e.what());
   }
 }
