@@ -11,13 +11,18 @@ file(GLOB_RECURSE VLPG_TEST_SOURCES CONFIGURE_DEPENDS
      ${CMAKE_CURRENT_SOURCE_DIR}/server/*_test.cc
      ${CMAKE_CURRENT_SOURCE_DIR}/cli/*_test.cc
      ${CMAKE_CURRENT_SOURCE_DIR}/api/*_test.cc)
+# The black-box clients of the API tests, compiled once (Beast's templates are slow to build).
+add_library(vlpg_api_test_client STATIC api/api_client.cc)
+target_include_directories(vlpg_api_test_client PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(vlpg_api_test_client PUBLIC nlohmann_json::nlohmann_json Threads::Threads
+                      PRIVATE vlpg_warnings)
 foreach(src IN LISTS VLPG_TEST_SOURCES)
   file(RELATIVE_PATH rel ${CMAKE_CURRENT_SOURCE_DIR} ${src})
   string(REGEX REPLACE "\\.cc$" "" name ${rel})
   string(REPLACE "/" "_" name ${name})
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE vlpg_server vlpg_db vlpg_core GTest::gtest_main
-                        GTest::gmock vlpg_warnings)
+  target_link_libraries(${name} PRIVATE vlpg_server vlpg_db vlpg_core vlpg_api_test_client
+                        GTest::gtest_main GTest::gmock vlpg_warnings)
   target_compile_definitions(${name} PRIVATE
     VLPG_SHARED_DIR="${VLPG_SHARED_DIR}"
     VLPG_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

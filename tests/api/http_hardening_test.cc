@@ -6,6 +6,8 @@
 #include <sys/socket.h>
 #include <sys/time.h>
 
+#include <boost/asio/ip/tcp.hpp>
+#include <boost/asio/write.hpp>
 #include <fstream>
 #include <sstream>
 
@@ -14,6 +16,9 @@
 
 namespace vlpg::testing {
 namespace {
+
+namespace net = boost::asio;
+using tcp = net::ip::tcp;
 
 using nlohmann::json;
 
