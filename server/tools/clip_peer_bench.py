@@ -4,13 +4,13 @@
 Builds openai/CLIP-shaped models with seeded random weights (clip_reference_model.py: ViT-B/32,
 RN50 and the simulator's small ViT), converts each with clip_to_safetensors.py, exports ONNX, and
 times, on one thread pinned to one core (run the script under `taskset -c N`; the runners
-inherit it), interleaved round by round:
+inherit it) or with --threads 2 on two (`taskset -c 0,1`), interleaved round by round:
   ours   tests/bench/clip_peer_bench (the portable build's ClipEncoder, kernels chosen at run time)
-  ORT    onnxruntime-node via clip_peer_bench/ort_runner.mjs
-  torch  this process, torch.set_num_threads(1)
+  ORT    onnxruntime-node via clip_peer_bench/ort_runner.mjs (intra-op threads = --threads)
+  torch  this process, torch.set_num_threads(--threads)
 Rows: image towers, the text tower at 77 positions and at a 7-token prompt, MaskCLIP dense
 features. It checks that all three agree (max abs difference of the unit vectors) and prints
-medians of the per-run CPU time and wall time, and the ratios, as a Markdown table; then load
+medians of the per-run process CPU time and wall time, and the ratios, as a Markdown table; then load
 time and memory. Nothing downloads. Setup (docs/clip_performance.md):
 
   apt-get install python3-torch python3-onnx
@@ -120,9 +120,9 @@ def time_torch(fn, argument, reps):
     cpu, wall, first = [], [], None
     with torch.no_grad():
         for _ in range(reps):
-            c, w = time.thread_time(), time.perf_counter()
+            c, w = time.process_time(), time.perf_counter()
             out = fn(argument)
-            cpu.append((time.thread_time() - c) * 1e3)
+            cpu.append((time.process_time() - c) * 1e3)
             wall.append((time.perf_counter() - w) * 1e3)
             if first is None:
                 first = out.reshape(-1).tolist()
@@ -158,9 +158,11 @@ def main():
     parser.add_argument("--models", default="vit_b32,rn50,vit_small")
     parser.add_argument("--rounds", type=int, default=5)
     parser.add_argument("--reps", type=int, default=3)
+    parser.add_argument("--threads", type=int, default=1,
+                        help="threads per forward pass, for all three implementations")
     parser.add_argument("--json", help="also write the results here")
     args = parser.parse_args()
-    torch.set_num_threads(1)
+    torch.set_num_threads(args.threads)
     work = Path(args.work)
     work.mkdir(parents=True, exist_ok=True)
     ours_bin = Path(args.build) / "tests/bench/clip_peer_bench"
@@ -173,9 +175,10 @@ def main():
         image = rng.standard_normal((3, side, side)).astype("<f4")
         image_path = work / f"{name}_image.f32"
         image.tofile(image_path)
-        ours = Runner([str(ours_bin), str(weights), VOCAB, "1"])
+        ours = Runner([str(ours_bin), str(weights), VOCAB, str(args.threads)])
         ort = Runner(["node", str(TOOLS / "clip_peer_bench/ort_runner.mjs")] +
-                     [f"{k}={v}" for k, v in onnx.items()], env={"CLIP_RESOLUTION": str(side)})
+                     [f"{k}={v}" for k, v in onnx.items()],
+                     env={"CLIP_RESOLUTION": str(side), "CLIP_THREADS": str(args.threads)})
         size_mib = weights.stat().st_size / 2 ** 20
         loads.append({"model": name, "file_mib": size_mib, "ours": ours.hello, "ort": ort.hello})
         runners = {"ours": ours, "ort": ort}
@@ -199,17 +202,21 @@ def main():
     cpu = subprocess.run(["lscpu"], capture_output=True, text=True).stdout
     model_name = next((l.split(":", 1)[1].strip() for l in cpu.splitlines()
                        if l.startswith("Model name")), "?")
-    print(f"\nCPU: {model_name}; one thread, pinned: {sorted(os.sched_getaffinity(0))}; "
+    load = os.getloadavg()
+    print(f"\nCPU: {model_name}; {args.threads} thread(s), pinned: "
+          f"{sorted(os.sched_getaffinity(0))}; load average at the end {load[0]:.1f}; "
           f"ours' kernels: {loads[0]['ours']['simd']}; medians of {results[0]['runs']} runs\n")
-    print("| row | ours ms | ORT ms | torch ms | ours/ORT | ours/torch | agree (max diff) |")
-    print("|---|---:|---:|---:|---:|---:|---|")
+    print("| row | ours ms | ORT ms | torch ms | ours/ORT | ours/torch | ours/ORT wall "
+          "| agree (max diff) |")
+    print("|---|---:|---:|---:|---:|---:|---:|---|")
     for r in results:
         m = r["median"]
         print(f"| {r['row']} | {m['ours']['cpu']:.1f} | {m['ort']['cpu']:.1f} | "
               f"{m['torch']['cpu']:.1f} | {m['ours']['cpu'] / m['ort']['cpu']:.2f} | "
               f"{m['ours']['cpu'] / m['torch']['cpu']:.2f} | "
+              f"{m['ours']['wall'] / m['ort']['wall']:.2f} | "
               f"{'yes' if r['agree'] else 'NO'} ({max(r['diff_vs_torch'].values()):.1e}) |")
-    print("\n(CPU time of the running thread; wall-clock medians in --json.)\n")
+    print("\n(ms: process CPU time, all threads; wall-clock medians in --json.)\n")
     print("| model | file MiB | ours load s | ORT load s | ours VmHWM MiB | ours VmRSS MiB "
           "| ORT RSS MiB |")
     print("|---|---:|---:|---:|---:|---:|---:|")

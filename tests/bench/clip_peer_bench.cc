@@ -4,7 +4,7 @@
 //   image <chw.f32> <reps>   encode_image of a preprocessed CHW float32 image
 //   dense <chw.f32> <reps>   MaskCLIP dense features of it
 //   text <id,id,...> <reps>  encode_text of context_length token ids
-// Each answer holds the per-repetition thread CPU and wall times (ms) and the first result.
+// Each answer holds the per-repetition process CPU and wall times (ms) and the first result.
 // Usage: clip_peer_bench <weights.safetensors> <bpe_simple_vocab_16e6.txt.gz> [threads]
 #include <time.h>
 
@@ -21,9 +21,10 @@
 namespace vlpg {
 namespace {
 
-double thread_cpu_ms() {
+// CPU time of the whole process: with clip threads > 1 the pass runs on several threads.
+double process_cpu_ms() {
   timespec t{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
   return static_cast<double>(t.tv_sec) * 1e3 + static_cast<double>(t.tv_nsec) * 1e-6;
 }
 
@@ -73,9 +74,9 @@ template <typename Fn>
 void run(int reps, Fn fn) {
   std::vector<double> cpu, wall, first;
   for (int r = 0; r < reps; ++r) {
-    const double c0 = thread_cpu_ms(), w0 = wall_ms();
+    const double c0 = process_cpu_ms(), w0 = wall_ms();
     const RowMatrix result = fn();
-    cpu.push_back(thread_cpu_ms() - c0);
+    cpu.push_back(process_cpu_ms() - c0);
     wall.push_back(wall_ms() - w0);
     if (r == 0) first.assign(result.data(), result.data() + result.size());
   }
@@ -89,11 +90,11 @@ int serve(int argc, char** argv) {
   options.vocab = argv[2];
   options.model.num_threads = argc > 3 ? std::stoi(argv[3]) : 1;
   const long rss_before = status_kib("VmRSS:");
-  const double c0 = thread_cpu_ms(), w0 = wall_ms();
+  const double c0 = process_cpu_ms(), w0 = wall_ms();
   const ClipEncoder encoder(options);
   const ClipModel& model = encoder.model();
   std::cout << "{\"load_wall_s\":" << (wall_ms() - w0) * 1e-3
-            << ",\"load_cpu_s\":" << (thread_cpu_ms() - c0) * 1e-3
+            << ",\"load_cpu_s\":" << (process_cpu_ms() - c0) * 1e-3
             << ",\"rss_before_kib\":" << rss_before << ",\"vm_hwm_kib\":" << status_kib("VmHWM:")
             << ",\"vm_rss_kib\":" << status_kib("VmRSS:") << ",\"simd\":\""
             << simd_level_name(model.simd_level()) << "\",\"id\":\"" << encoder.id() << "\"}"

@@ -7,6 +7,14 @@ namespace vlpg {
 namespace {
 
 constexpr float kBatchNormEpsilon = 1e-5f;  // nn.BatchNorm2d's default, as CLIP uses it.
+// Below this many input channels a kernel row's taps are too short a depth for the GEMM tiles
+// (the stem's first convolution, 3 channels): those convolutions keep im2col.
+constexpr int kMinShiftedChannels = 8;
+// The shifted-row GEMM computes 2 * padding dropped pixels per image row. Measured on RN50's 3x3
+// convolutions (AVX-512): faster than im2col from 28 pixels wide on (1.1x at 28, 1.4x at 56,
+// 2x at 112), slower at 14 (0.92x) and 7 (0.85x). So it needs this many image columns per
+// padding column.
+constexpr int kMinShiftedWidthPerPadding = 16;
 
 // One row per output pixel holding its kernel*kernel*in receptive field, zeros outside 'x'
 // (written where they fall: zero-filling the whole matrix first cost a pass over it).
@@ -32,6 +40,50 @@ RowMatrix im2col(const Conv2d& conv, const FeatureMap& x, int out_height, int ou
     }
   }
   return cols;
+}
+
+// x with 'padding' zero pixels on every side, channels last, plus kernel - 1 zero pixels at the
+// end: the last output rows of a shifted-row GEMM read that far past the padded image.
+RowMatrix pad(const FeatureMap& x, int padding, int kernel) {
+  const int width = x.width + 2 * padding;
+  const int height = x.height + 2 * padding;
+  const auto channels = static_cast<int>(x.pixels.cols());
+  RowMatrix padded(height * width + kernel - 1, channels);
+  float* out = padded.data();
+  auto zeros = [&](int pixels) { out = std::fill_n(out, pixels * channels, 0.0f); };
+  zeros(padding * width + padding);
+  for (int y = 0; y < x.height; ++y) {
+    out = std::copy_n(x.pixels.row(y * x.width).data(), x.width * channels, out);
+    zeros(y + 1 < x.height ? 2 * padding : 0);
+  }
+  zeros(static_cast<int>(padded.data() + padded.size() - out) / channels);
+  return padded;
+}
+
+// A stride-1 convolution without im2col: one GEMM row per pixel of the padded width (the
+// 2 * padding rows past each image row are computed and dropped), reading each kernel row's taps
+// straight from the padded input (GemmInput's segments).
+FeatureMap apply_shifted(const Conv2d& conv, const FeatureMap& x, int out_height, int out_width,
+                         int num_threads) {
+  const int padded_width = x.width + 2 * conv.padding;
+  const RowMatrix padded = pad(x, conv.padding, conv.kernel);
+  const GemmInput input{padded.data(), static_cast<std::size_t>(conv.in), out_height * padded_width,
+                        conv.kernel * conv.in, static_cast<std::size_t>(padded_width) * conv.in};
+  const PackedMatrix& weight = conv.linear.weight;
+  const int out = weight.out();
+  RowMatrix wide(input.rows, out);
+  const int panels = (out + kGemmPanelColumns - 1) / kGemmPanelColumns;
+  parallel_for(num_threads, panels, [&](int first_panel, int end_panel) {
+    weight.multiply(input, first_panel * kGemmPanelColumns,
+                    std::min(out, end_panel * kGemmPanelColumns), wide.data(),
+                    static_cast<std::size_t>(out));
+  });
+  FeatureMap y{out_height, out_width, RowMatrix(out_height * out_width, out)};
+  for (int oy = 0; oy < out_height; ++oy) {
+    y.pixels.middleRows(oy * out_width, out_width) =
+        wide.middleRows(oy * padded_width, out_width).rowwise() + conv.linear.bias;
+  }
+  return y;
 }
 
 }  // namespace
@@ -63,6 +115,9 @@ FeatureMap apply(const Conv2d& conv, const FeatureMap& x, int num_threads) {
   y.width = (x.width + 2 * conv.padding - conv.kernel) / conv.stride + 1;
   if (conv.kernel == 1 && conv.stride == 1 && conv.padding == 0) {
     y.pixels = apply(conv.linear, x.pixels, num_threads);
+  } else if (conv.stride == 1 && conv.in >= kMinShiftedChannels &&
+             x.width >= kMinShiftedWidthPerPadding * conv.padding) {
+    y = apply_shifted(conv, x, y.height, y.width, num_threads);
   } else {
     y.pixels = apply(conv.linear, im2col(conv, x, y.height, y.width), num_threads);
   }

@@ -99,18 +99,35 @@ RowMatrix PackedMatrix::unpacked() const {
   return weight;
 }
 
+GemmInput GemmInput::of(const RowMatrix& x) {
+  return GemmInput{x.data(), static_cast<std::size_t>(x.cols()), static_cast<int>(x.rows()),
+                   static_cast<int>(x.cols()), 0};
+}
+
 void PackedMatrix::multiply(const RowMatrix& x, int begin, int end, RowMatrix& y) const {
   assert(x.cols() == in_ && y.cols() == out_ && y.rows() == x.rows());
+  multiply(GemmInput::of(x), begin, end, y.data(), static_cast<std::size_t>(y.cols()));
+}
+
+void PackedMatrix::multiply(const GemmInput& x, int begin, int end, float* y,
+                            std::size_t y_stride) const {
   assert(0 <= begin && begin <= end && end <= out_);
-  const auto rows = static_cast<int>(x.rows());
+  assert(x.segment_depth > 0 ? in_ % x.segment_depth == 0 : in_ == 0);
+  const int rows = x.rows;
   const int tile_rows = kernel_.max_rows;
   const int row_block = std::max(1, kRowBlockRows / tile_rows) * tile_rows;
   const int first_panel = begin / kGemmPanelColumns;
   const int last_panel = (end + kGemmPanelColumns - 1) / kGemmPanelColumns;
   if (in_ == 0) {
-    y.middleCols(begin, end - begin).setZero();
+    for (int r = 0; r < rows; ++r)
+      std::fill(y + r * y_stride + begin, y + r * y_stride + end, 0.0f);
     return;
   }
+  // Depth blocks never straddle a segment, and a segment is cut into equal blocks (288 channels
+  // run as 2 x 144, not 256 + 32: a short block pays the tile's load and store for little work).
+  const int segment = x.segment_depth;
+  const int blocks_per_segment = (segment + kDepthBlock - 1) / kDepthBlock;
+  const int block = (segment + blocks_per_segment - 1) / blocks_per_segment;
   // Per row block, each panel runs whole (all depth blocks) before the next: its weights stream
   // sequentially, and a depth block of it stays in L1 while every row tile passes over it.
   for (int r0 = 0; r0 < rows; r0 += row_block) {
@@ -119,14 +136,18 @@ void PackedMatrix::multiply(const RowMatrix& x, int begin, int end, RowMatrix& y
       const int column = p * kGemmPanelColumns;
       const int first = std::max(begin, column) - column;
       const int count = std::min(end, column + kGemmPanelColumns) - column - first;
-      for (int k0 = 0; k0 < in_; k0 += kDepthBlock) {
-        const int depth = std::min(kDepthBlock, in_ - k0);
+      for (int k0 = 0; k0 < in_;) {
+        const int offset = k0 % segment;
+        const int depth = std::min(block, segment - offset);
+        const float* a =
+            x.data + static_cast<std::size_t>(k0 / segment) * x.segment_stride + offset;
         for (int r = r0; r < r1; r += tile_rows) {
-          kernel_.tile(GemmTile{&x(r, k0), static_cast<size_t>(x.cols()),
+          kernel_.tile(GemmTile{a + r * x.row_stride, x.row_stride,
                                 panel(p) + static_cast<size_t>(k0) * kGemmPanelColumns, depth,
-                                std::min(tile_rows, r1 - r), &y(r, 0) + column,
-                                static_cast<size_t>(y.cols()), first, count, k0 > 0});
+                                std::min(tile_rows, r1 - r), y + r * y_stride + column, y_stride,
+                                first, count, k0 > 0});
         }
+        k0 += depth;
       }
     }
   }

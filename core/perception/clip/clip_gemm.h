@@ -13,6 +13,22 @@ namespace vlpg {
 // Activations: one row per token (or pixel), one column per channel.
 using RowMatrix = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
+// The left operand of a GEMM without a copy: A(r, k) = data[r * row_stride + (k / segment_depth)
+// * segment_stride + k % segment_depth]. A matrix is one segment (segment_depth == cols). A 3x3
+// convolution over a zero-padded channels-last image is three (one per kernel row): output pixel
+// r's three taps of a kernel row are 3 x channels consecutive floats from input pixel r on, and
+// the next kernel row starts one padded image row later. So no im2col matrix is written.
+struct GemmInput {
+  const float* data = nullptr;
+  std::size_t row_stride = 0;  // Floats between rows.
+  int rows = 0;
+  int segment_depth = 0;           // Depth (k) per segment; divides PackedMatrix::in().
+  std::size_t segment_stride = 0;  // Floats between the starts of consecutive segments.
+
+  // The rows x cols matrix 'x' as one segment.
+  static GemmInput of(const RowMatrix& x);
+};
+
 // A weight matrix (out x in, nn.Linear's layout) converted once into the layout the GEMM tiles
 // read: panels of kGemmPanelColumns output rows, each stored k-major (32 values per input
 // channel, zero-padded past 'out'), so a tile streams its weights contiguously. Holds the
@@ -38,6 +54,9 @@ class PackedMatrix {
   // y.middleCols(begin, end - begin) = x * weight.middleRows(begin, end - begin)^T, where 'y'
   // has out() columns and 'x' in() columns.
   void multiply(const RowMatrix& x, int begin, int end, RowMatrix& y) const;
+  // The same for any input view: columns [begin, end) of the x.rows x out() row-major matrix at
+  // 'y' (rows 'y_stride' floats apart).
+  void multiply(const GemmInput& x, int begin, int end, float* y, std::size_t y_stride) const;
 
  private:
   const float* panel(int p) const {

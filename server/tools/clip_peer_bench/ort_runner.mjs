@@ -1,5 +1,5 @@
 // ONNX Runtime's side of server/tools/clip_peer_bench.py (not CI): one CPU session per ONNX
-// file, one intra-op thread, then answers the same stdin commands as tests/bench/clip_peer_bench:
+// file, CLIP_THREADS intra-op threads (default 1), then answers the same stdin commands as tests/bench/clip_peer_bench:
 //   image|dense <chw.f32> <reps>, text <id,id,...> <reps>
 // with one JSON line each (per-repetition process CPU and wall ms, the first result's values).
 // Usage: node ort_runner.mjs image=<image.onnx> text=<text.onnx> dense=<dense.onnx> ...
@@ -11,7 +11,7 @@ import ort from 'onnxruntime-node';
 const resolution = Number(process.env.CLIP_RESOLUTION ?? 224);
 const options = {
   executionProviders: ['cpu'],
-  intraOpNumThreads: 1,
+  intraOpNumThreads: Number(process.env.CLIP_THREADS ?? 1),
   interOpNumThreads: 1,
   graphOptimizationLevel: 'all',
 };
