@@ -1,6 +1,7 @@
 #include "core/perception/clip/clip_conv.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 
 namespace vlpg {
@@ -64,24 +65,18 @@ RowMatrix pad(const FeatureMap& x, int padding, int kernel) {
 // 2 * padding rows past each image row are computed and dropped), reading each kernel row's taps
 // straight from the padded input (GemmInput's segments).
 FeatureMap apply_shifted(const Conv2d& conv, const FeatureMap& x, int out_height, int out_width,
-                         int num_threads) {
+                         int num_threads, bool relu) {
   const int padded_width = x.width + 2 * conv.padding;
   const RowMatrix padded = pad(x, conv.padding, conv.kernel);
   const GemmInput input{padded.data(), static_cast<std::size_t>(conv.in), out_height * padded_width,
                         conv.kernel * conv.in, static_cast<std::size_t>(padded_width) * conv.in};
-  const PackedMatrix& weight = conv.linear.weight;
-  const int out = weight.out();
+  const int out = conv.linear.weight.out();
   RowMatrix wide(input.rows, out);
-  const int panels = (out + kGemmPanelColumns - 1) / kGemmPanelColumns;
-  parallel_for(num_threads, panels, [&](int first_panel, int end_panel) {
-    weight.multiply(input, first_panel * kGemmPanelColumns,
-                    std::min(out, end_panel * kGemmPanelColumns), wide.data(),
-                    static_cast<std::size_t>(out));
-  });
+  gemm(conv.linear.weight, input, epilogue_of(conv.linear, relu), wide.data(),
+       static_cast<std::size_t>(out), num_threads);
   FeatureMap y{out_height, out_width, RowMatrix(out_height * out_width, out)};
   for (int oy = 0; oy < out_height; ++oy) {
-    y.pixels.middleRows(oy * out_width, out_width) =
-        wide.middleRows(oy * padded_width, out_width).rowwise() + conv.linear.bias;
+    y.pixels.middleRows(oy * out_width, out_width) = wide.middleRows(oy * padded_width, out_width);
   }
   return y;
 }
@@ -109,22 +104,32 @@ Conv2d load_conv_bn(const TensorMap& weights, const std::string& conv, const std
   return Conv2d{{PackedMatrix(folded, simd), std::move(bias)}, in, kernel, stride, padding};
 }
 
-FeatureMap apply(const Conv2d& conv, const FeatureMap& x, int num_threads) {
+FeatureMap apply(const Conv2d& conv, const FeatureMap& x, int num_threads, bool relu) {
   FeatureMap y;
   y.height = (x.height + 2 * conv.padding - conv.kernel) / conv.stride + 1;
   y.width = (x.width + 2 * conv.padding - conv.kernel) / conv.stride + 1;
   if (conv.kernel == 1 && conv.stride == 1 && conv.padding == 0) {
-    y.pixels = apply(conv.linear, x.pixels, num_threads);
+    y.pixels = apply(conv.linear, x.pixels, num_threads, relu);
   } else if (conv.stride == 1 && conv.in >= kMinShiftedChannels &&
              x.width >= kMinShiftedWidthPerPadding * conv.padding) {
-    y = apply_shifted(conv, x, y.height, y.width, num_threads);
+    y = apply_shifted(conv, x, y.height, y.width, num_threads, relu);
   } else {
-    y.pixels = apply(conv.linear, im2col(conv, x, y.height, y.width), num_threads);
+    y.pixels = apply(conv.linear, im2col(conv, x, y.height, y.width), num_threads, relu);
   }
   return y;
 }
 
-void relu(FeatureMap& x) { x.pixels = x.pixels.cwiseMax(0.0f); }
+FeatureMap apply_residual_relu(const Conv2d& conv, const FeatureMap& x, FeatureMap residual,
+                               int num_threads) {
+  assert(conv.kernel == 1 && conv.stride == 1 && conv.padding == 0);
+  assert(residual.height == x.height && residual.width == x.width);
+  assert(residual.pixels.cols() == conv.linear.weight.out());
+  GemmEpilogue epilogue = epilogue_of(conv.linear, true);
+  epilogue.accumulate = true;
+  gemm(conv.linear.weight, GemmInput::of(x.pixels), epilogue, residual.pixels.data(),
+       static_cast<std::size_t>(residual.pixels.cols()), num_threads);
+  return residual;
+}
 
 FeatureMap average_pool(const FeatureMap& x, int size) {
   if (size == 1) return x;

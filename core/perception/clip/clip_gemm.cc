@@ -36,6 +36,19 @@ std::shared_ptr<float[]> allocate_zeroed(std::size_t count) {
   return std::shared_ptr<float[]>(static_cast<float*>(memory), [](float* p) { std::free(p); });
 }
 
+// The epilogue of an empty product (in() == 0) on columns [begin, end) of 'y'.
+void finish_without_depth(const GemmEpilogue& epilogue, int rows, int begin, int end, float* y,
+                          std::size_t y_stride) {
+  for (int r = 0; r < rows; ++r) {
+    for (int j = begin; j < end; ++j) {
+      float& value = y[r * y_stride + j];
+      value = (epilogue.accumulate ? value : 0.0f) +
+              (epilogue.bias != nullptr ? epilogue.bias[j] : 0.0f);
+      if (epilogue.relu) value = std::max(value, 0.0f);
+    }
+  }
+}
+
 }  // namespace
 
 GemmKernel gemm_kernel(SimdLevel level) {
@@ -109,8 +122,8 @@ void PackedMatrix::multiply(const RowMatrix& x, int begin, int end, RowMatrix& y
   multiply(GemmInput::of(x), begin, end, y.data(), static_cast<std::size_t>(y.cols()));
 }
 
-void PackedMatrix::multiply(const GemmInput& x, int begin, int end, float* y,
-                            std::size_t y_stride) const {
+void PackedMatrix::multiply(const GemmInput& x, int begin, int end, float* y, std::size_t y_stride,
+                            const GemmEpilogue& epilogue) const {
   assert(0 <= begin && begin <= end && end <= out_);
   assert(x.segment_depth > 0 ? in_ % x.segment_depth == 0 : in_ == 0);
   const int rows = x.rows;
@@ -119,8 +132,7 @@ void PackedMatrix::multiply(const GemmInput& x, int begin, int end, float* y,
   const int first_panel = begin / kGemmPanelColumns;
   const int last_panel = (end + kGemmPanelColumns - 1) / kGemmPanelColumns;
   if (in_ == 0) {
-    for (int r = 0; r < rows; ++r)
-      std::fill(y + r * y_stride + begin, y + r * y_stride + end, 0.0f);
+    finish_without_depth(epilogue, rows, begin, end, y, y_stride);
     return;
   }
   // Depth blocks never straddle a segment, and a segment is cut into equal blocks (288 channels
@@ -136,16 +148,19 @@ void PackedMatrix::multiply(const GemmInput& x, int begin, int end, float* y,
       const int column = p * kGemmPanelColumns;
       const int first = std::max(begin, column) - column;
       const int count = std::min(end, column + kGemmPanelColumns) - column - first;
+      const float* bias = epilogue.bias != nullptr ? epilogue.bias + column : nullptr;
       for (int k0 = 0; k0 < in_;) {
         const int offset = k0 % segment;
         const int depth = std::min(block, segment - offset);
         const float* a =
             x.data + static_cast<std::size_t>(k0 / segment) * x.segment_stride + offset;
+        const bool last = k0 + depth == in_;
         for (int r = r0; r < r1; r += tile_rows) {
           kernel_.tile(GemmTile{a + r * x.row_stride, x.row_stride,
                                 panel(p) + static_cast<size_t>(k0) * kGemmPanelColumns, depth,
                                 std::min(tile_rows, r1 - r), y + r * y_stride + column, y_stride,
-                                first, count, k0 > 0});
+                                first, count, k0 > 0 || epilogue.accumulate, last ? bias : nullptr,
+                                last && epilogue.relu});
         }
         k0 += depth;
       }

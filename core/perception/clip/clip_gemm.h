@@ -29,6 +29,13 @@ struct GemmInput {
   static GemmInput of(const RowMatrix& x);
 };
 
+// What the GEMM does with each finished output value before it stores it.
+struct GemmEpilogue {
+  const float* bias = nullptr;  // out() values added to the columns; nullptr: none.
+  bool relu = false;            // max(., 0) after the bias.
+  bool accumulate = false;      // y += x * w^T (a residual already in y) instead of y =.
+};
+
 // A weight matrix (out x in, nn.Linear's layout) converted once into the layout the GEMM tiles
 // read: panels of kGemmPanelColumns output rows, each stored k-major (32 values per input
 // channel, zero-padded past 'out'), so a tile streams its weights contiguously. Holds the
@@ -56,7 +63,9 @@ class PackedMatrix {
   void multiply(const RowMatrix& x, int begin, int end, RowMatrix& y) const;
   // The same for any input view: columns [begin, end) of the x.rows x out() row-major matrix at
   // 'y' (rows 'y_stride' floats apart).
-  void multiply(const GemmInput& x, int begin, int end, float* y, std::size_t y_stride) const;
+  // 'epilogue' applies to those columns.
+  void multiply(const GemmInput& x, int begin, int end, float* y, std::size_t y_stride,
+                const GemmEpilogue& epilogue = {}) const;
 
  private:
   const float* panel(int p) const {

@@ -44,14 +44,20 @@ VLPG_TARGET_AVX2 void half_tile(const GemmTile& t, int half) {
     if (t.first >= base + 8 || t.first + t.count <= base) continue;
     const bool whole = t.first <= base && t.first + t.count >= base + 8;
     const __m256i mask = column_mask(base, t.first, t.count);
+    const __m256 bias =
+        t.bias != nullptr ? _mm256_maskload_ps(t.bias + base, mask) : _mm256_setzero_ps();
     for (int r = 0; r < kRows; ++r) {
       float* c = t.c + r * t.c_stride + base;
-      __m256 value = acc[r][v];
+      __m256 value = _mm256_add_ps(acc[r][v], bias);
       if (whole) {
         if (t.accumulate) value = _mm256_add_ps(value, _mm256_loadu_ps(c));
-        _mm256_storeu_ps(c, value);
       } else {
         if (t.accumulate) value = _mm256_add_ps(value, _mm256_maskload_ps(c, mask));
+      }
+      if (t.relu) value = _mm256_max_ps(value, _mm256_setzero_ps());
+      if (whole) {
+        _mm256_storeu_ps(c, value);
+      } else {
         _mm256_maskstore_ps(c, mask, value);
       }
     }

@@ -41,10 +41,14 @@ VLPG_TARGET_AVX512 void tile_rows(const GemmTile& t) {
   for (int v = 0; v < 2; ++v) {
     const __mmask16 mask = column_mask(16 * v, t.first, t.count);
     if (mask == 0) continue;
+    const __m512 bias =
+        t.bias != nullptr ? _mm512_maskz_loadu_ps(mask, t.bias + 16 * v) : _mm512_setzero_ps();
     for (int r = 0; r < kRows; ++r) {
       float* c = t.c + r * t.c_stride + 16 * v;
-      __m512 value = acc[r][v];
+      __m512 value = _mm512_add_ps(acc[r][v], bias);
       if (t.accumulate) value = _mm512_add_ps(value, _mm512_maskz_loadu_ps(mask, c));
+      // The masked form: GCC 12 warns that _mm512_max_ps's internal undefined source may be used.
+      if (t.relu) value = _mm512_mask_max_ps(value, 0xFFFF, value, _mm512_setzero_ps());
       _mm512_mask_storeu_ps(c, mask, value);
     }
   }

@@ -13,8 +13,10 @@ inline constexpr int kGemmPanelColumns = 32;
 
 // One micro-tile of C = A * B with B packed: for r < rows and j in [first, first + count),
 //   c[r * c_stride + j] (+)= sum_{k < depth} a[r * a_stride + k] * panel[k * kGemmPanelColumns + j]
-// adding to c when 'accumulate', overwriting it otherwise. 'c' points at the panel's column 0;
-// only columns [first, first + count) are read or written. rows <= GemmKernel::max_rows.
+// adding to c when 'accumulate', overwriting it otherwise, then adding bias[j] when 'bias' is
+// not null (it points at the panel's column 0, as 'c' does) and clamping at 0 when 'relu': the
+// last depth block of a tile finishes the layer, so its output is written once. Only columns
+// [first, first + count) are read or written. rows <= GemmKernel::max_rows.
 struct GemmTile {
   const float* a;
   std::size_t a_stride;
@@ -26,6 +28,8 @@ struct GemmTile {
   int first;
   int count;
   bool accumulate;
+  const float* bias = nullptr;
+  bool relu = false;
 };
 
 using GemmTileKernel = void (*)(const GemmTile& tile);

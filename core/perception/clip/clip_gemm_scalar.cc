@@ -18,8 +18,11 @@ void scalar_tile(const GemmTile& t) {
   }
   for (int r = 0; r < t.rows; ++r) {
     float* c = t.c + r * t.c_stride;
-    for (int j = t.first; j < t.first + t.count; ++j)
-      c[j] = t.accumulate ? c[j] + acc[r][j] : acc[r][j];
+    for (int j = t.first; j < t.first + t.count; ++j) {
+      float value = t.accumulate ? c[j] + acc[r][j] : acc[r][j];
+      if (t.bias != nullptr) value += t.bias[j];
+      c[j] = t.relu && value < 0.0f ? 0.0f : value;
+    }
   }
 }
 

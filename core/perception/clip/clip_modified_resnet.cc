@@ -2,6 +2,7 @@
 
 #include <cassert>
 #include <string>
+#include <utility>
 
 namespace vlpg {
 namespace {
@@ -49,18 +50,14 @@ ClipModifiedResNet::ClipModifiedResNet(const TensorMap& weights, const ClipConfi
 
 FeatureMap ClipModifiedResNet::forward(const Bottleneck& block, const FeatureMap& x,
                                        int num_threads) const {
-  FeatureMap out = apply(block.conv1, x, num_threads);
-  relu(out);
-  out = apply(block.conv2, out, num_threads);
-  relu(out);
-  out = apply(block.conv3, average_pool(out, block.stride), num_threads);
-  if (block.downsample) {
-    out.pixels += apply(*block.downsample, average_pool(x, block.stride), num_threads).pixels;
-  } else {
-    out.pixels += x.pixels;
-  }
-  relu(out);
-  return out;
+  FeatureMap out = apply(block.conv1, x, num_threads, true);
+  out = apply(block.conv2, out, num_threads, true);
+  if (block.stride > 1) out = average_pool(out, block.stride);
+  FeatureMap shortcut = !block.downsample ? x
+                        : block.stride > 1
+                            ? apply(*block.downsample, average_pool(x, block.stride), num_threads)
+                            : apply(*block.downsample, x, num_threads);
+  return apply_residual_relu(block.conv3, out, std::move(shortcut), num_threads);
 }
 
 FeatureMap ClipModifiedResNet::features(const ClipImage& image, int num_threads) const {
@@ -70,10 +67,7 @@ FeatureMap ClipModifiedResNet::features(const ClipImage& image, int num_threads)
     for (int i = 0; i < side * side; ++i)
       x.pixels(i, c) = image.chw[static_cast<size_t>(c) * side * side + i];
   }
-  for (const Conv2d& conv : stem_) {
-    x = apply(conv, x, num_threads);
-    relu(x);
-  }
+  for (const Conv2d& conv : stem_) x = apply(conv, x, num_threads, true);
   x = average_pool(x, 2);
   for (const Bottleneck& block : blocks_) x = forward(block, x, num_threads);
   assert(x.height == grid_ && x.width == grid_);

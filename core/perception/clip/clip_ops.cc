@@ -44,21 +44,27 @@ void parallel_for(int num_threads, int count, const std::function<void(int, int)
   for (std::thread& worker : workers) worker.join();
 }
 
-RowMatrix apply(const Linear& linear, const RowMatrix& x, int num_threads) {
-  const int out = linear.weight.out();
-  RowMatrix y(x.rows(), out);
+void gemm(const PackedMatrix& weight, const GemmInput& x, const GemmEpilogue& epilogue, float* y,
+          std::size_t y_stride, int num_threads) {
+  const int out = weight.out();
   // Threads take whole panels, so no two write the same cache lines.
   const int panels = (out + kGemmPanelColumns - 1) / kGemmPanelColumns;
   const int threads = std::min(num_threads, std::max(1, out / kMinColumnsPerThread));
   parallel_for(threads, panels, [&](int first_panel, int end_panel) {
-    const int begin = first_panel * kGemmPanelColumns;
-    const int end = std::min(out, end_panel * kGemmPanelColumns);
-    linear.weight.multiply(x, begin, end, y);
-    if (linear.bias.size() > 0) {
-      y.middleCols(begin, end - begin).rowwise() += linear.bias.segment(begin, end - begin);
-    }
+    weight.multiply(x, first_panel * kGemmPanelColumns,
+                    std::min(out, end_panel * kGemmPanelColumns), y, y_stride, epilogue);
   });
+}
+
+RowMatrix apply(const Linear& linear, const RowMatrix& x, int num_threads, bool relu) {
+  RowMatrix y(x.rows(), linear.weight.out());
+  gemm(linear.weight, GemmInput::of(x), epilogue_of(linear, relu), y.data(),
+       static_cast<std::size_t>(y.cols()), num_threads);
   return y;
+}
+
+GemmEpilogue epilogue_of(const Linear& linear, bool relu) {
+  return GemmEpilogue{linear.bias.size() > 0 ? linear.bias.data() : nullptr, relu, false};
 }
 
 RowMatrix apply(const LayerNorm& norm, const RowMatrix& x) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <utility>
 
 namespace vlpg {
 namespace {
@@ -68,6 +69,34 @@ TEST(ClipConvTest, EveryPathMatchesTheDefinition) {
         const float tolerance = 1e-5f + 1e-7f * static_cast<float>(taps * s.in);
         EXPECT_LE((y.pixels - expected).cwiseAbs().maxCoeff(), tolerance)
             << describe(s, level, threads);
+        const FeatureMap rectified = apply(conv, x, threads, true);
+        EXPECT_LE((rectified.pixels - expected.cwiseMax(0.0f)).cwiseAbs().maxCoeff(), tolerance)
+            << "relu, " << describe(s, level, threads);
+      }
+    }
+  }
+}
+
+// A Bottleneck's last step in one pass: max(residual + conv(x), 0), with more channels than a
+// depth block and output columns off the panel width.
+TEST(ClipConvTest, ResidualReluAddsTheShortcutBeforeTheRelu) {
+  for (const SimdLevel level : {SimdLevel::kScalar, SimdLevel::kAvx2, SimdLevel::kAvx512}) {
+    if (!simd_level_supported(level)) continue;
+    for (const auto& [in, out] : {std::pair{300, 40}, std::pair{16, 64}, std::pair{1, 3}}) {
+      const RowMatrix weight = RowMatrix::Random(out, in);
+      const Conv2d conv{
+          {PackedMatrix(weight, level), Eigen::RowVectorXf::Random(out)}, in, 1, 1, 0};
+      const FeatureMap x{5, 7, RowMatrix::Random(35, in)};
+      const FeatureMap residual{5, 7, RowMatrix::Random(35, out)};
+      const RowMatrix expected =
+          ((x.pixels * weight.transpose()).rowwise() + conv.linear.bias + residual.pixels)
+              .cwiseMax(0.0f);
+      for (const int threads : {1, 2}) {
+        const FeatureMap y = apply_residual_relu(conv, x, residual, threads);
+        EXPECT_LE((y.pixels - expected).cwiseAbs().maxCoeff(),
+                  1e-5f + 1e-7f * static_cast<float>(in))
+            << simd_level_name(level) << ": " << in << " -> " << out << ", " << threads
+            << " threads";
       }
     }
   }
