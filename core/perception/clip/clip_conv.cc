@@ -72,7 +72,8 @@ FeatureMap apply_shifted(const Conv2d& conv, const FeatureMap& x, int out_height
                         conv.kernel * conv.in, static_cast<std::size_t>(padded_width) * conv.in};
   const int out = conv.linear.weight.out();
   RowMatrix wide(input.rows, out);
-  gemm(conv.linear.weight, input, epilogue_of(conv.linear, relu), wide.data(),
+  gemm(conv.linear.weight, input,
+       epilogue_of(conv.linear, relu ? Activation::kRelu : Activation::kNone), wide.data(),
        static_cast<std::size_t>(out), num_threads);
   FeatureMap y{out_height, out_width, RowMatrix(out_height * out_width, out)};
   for (int oy = 0; oy < out_height; ++oy) {
@@ -105,16 +106,17 @@ Conv2d load_conv_bn(const TensorMap& weights, const std::string& conv, const std
 }
 
 FeatureMap apply(const Conv2d& conv, const FeatureMap& x, int num_threads, bool relu) {
+  const Activation activation = relu ? Activation::kRelu : Activation::kNone;
   FeatureMap y;
   y.height = (x.height + 2 * conv.padding - conv.kernel) / conv.stride + 1;
   y.width = (x.width + 2 * conv.padding - conv.kernel) / conv.stride + 1;
   if (conv.kernel == 1 && conv.stride == 1 && conv.padding == 0) {
-    y.pixels = apply(conv.linear, x.pixels, num_threads, relu);
+    y.pixels = apply(conv.linear, x.pixels, num_threads, activation);
   } else if (conv.stride == 1 && conv.in >= kMinShiftedChannels &&
              x.width >= kMinShiftedWidthPerPadding * conv.padding) {
     y = apply_shifted(conv, x, y.height, y.width, num_threads, relu);
   } else {
-    y.pixels = apply(conv.linear, im2col(conv, x, y.height, y.width), num_threads, relu);
+    y.pixels = apply(conv.linear, im2col(conv, x, y.height, y.width), num_threads, activation);
   }
   return y;
 }
@@ -124,7 +126,7 @@ FeatureMap apply_residual_relu(const Conv2d& conv, const FeatureMap& x, FeatureM
   assert(conv.kernel == 1 && conv.stride == 1 && conv.padding == 0);
   assert(residual.height == x.height && residual.width == x.width);
   assert(residual.pixels.cols() == conv.linear.weight.out());
-  GemmEpilogue epilogue = epilogue_of(conv.linear, true);
+  GemmEpilogue epilogue = epilogue_of(conv.linear, Activation::kRelu);
   epilogue.accumulate = true;
   gemm(conv.linear.weight, GemmInput::of(x.pixels), epilogue, residual.pixels.data(),
        static_cast<std::size_t>(residual.pixels.cols()), num_threads);

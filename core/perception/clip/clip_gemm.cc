@@ -10,6 +10,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/perception/clip/clip_activation.h"
+
 namespace vlpg {
 namespace {
 
@@ -44,7 +46,8 @@ void finish_without_depth(const GemmEpilogue& epilogue, int rows, int begin, int
       float& value = y[r * y_stride + j];
       value = (epilogue.accumulate ? value : 0.0f) +
               (epilogue.bias != nullptr ? epilogue.bias[j] : 0.0f);
-      if (epilogue.relu) value = std::max(value, 0.0f);
+      if (epilogue.activation == Activation::kRelu) value = std::max(value, 0.0f);
+      if (epilogue.activation == Activation::kQuickGelu) value = quick_gelu(value);
     }
   }
 }
@@ -160,7 +163,7 @@ void PackedMatrix::multiply(const GemmInput& x, int begin, int end, float* y, st
                                 panel(p) + static_cast<size_t>(k0) * kGemmPanelColumns, depth,
                                 std::min(tile_rows, r1 - r), y + r * y_stride + column, y_stride,
                                 first, count, k0 > 0 || epilogue.accumulate, last ? bias : nullptr,
-                                last && epilogue.relu});
+                                last ? epilogue.activation : Activation::kNone});
         }
         k0 += depth;
       }

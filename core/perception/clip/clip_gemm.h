@@ -31,9 +31,9 @@ struct GemmInput {
 
 // What the GEMM does with each finished output value before it stores it.
 struct GemmEpilogue {
-  const float* bias = nullptr;  // out() values added to the columns; nullptr: none.
-  bool relu = false;            // max(., 0) after the bias.
-  bool accumulate = false;      // y += x * w^T (a residual already in y) instead of y =.
+  const float* bias = nullptr;                // out() values added to the columns; nullptr: none.
+  Activation activation = Activation::kNone;  // After the bias.
+  bool accumulate = false;  // y += x * w^T (a residual already in y) instead of y =.
 };
 
 // A weight matrix (out x in, nn.Linear's layout) converted once into the layout the GEMM tiles

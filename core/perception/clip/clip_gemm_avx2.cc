@@ -2,6 +2,7 @@
 // only called after a run-time CPU check, so the binary still runs on older CPUs.
 #include <immintrin.h>
 
+#include "core/perception/clip/clip_activation.h"
 #include "core/perception/clip/clip_gemm_kernels.h"
 
 #define VLPG_TARGET_AVX2 __attribute__((target("avx2,fma")))
@@ -22,6 +23,28 @@ VLPG_TARGET_AVX2 inline __m256i column_mask(int base, int first, int count) {
   const __m256i lo = _mm256_cmpgt_epi32(lanes, _mm256_set1_epi32(first - 1));
   const __m256i hi = _mm256_cmpgt_epi32(_mm256_set1_epi32(first + count), lanes);
   return _mm256_and_si256(lo, hi);
+}
+
+// exp(x) to about 1 ulp on [-88.4, 88.4] (clamped outside): Cephes' expf, as Eigen evaluates it.
+VLPG_TARGET_AVX2 inline __m256 vector_exp(__m256 x) {
+  using E = ExpConstants;
+  x = _mm256_min_ps(_mm256_max_ps(x, _mm256_set1_ps(-E::kMax)), _mm256_set1_ps(E::kMax));
+  const __m256 n =
+      _mm256_floor_ps(_mm256_fmadd_ps(x, _mm256_set1_ps(E::kLog2e), _mm256_set1_ps(0.5f)));
+  x = _mm256_fnmadd_ps(n, _mm256_set1_ps(E::kLn2Hi), x);
+  x = _mm256_fnmadd_ps(n, _mm256_set1_ps(E::kLn2Lo), x);
+  __m256 p = _mm256_set1_ps(E::kP[0]);
+  for (int i = 1; i < 6; ++i) p = _mm256_fmadd_ps(p, x, _mm256_set1_ps(E::kP[i]));
+  p = _mm256_fmadd_ps(p, _mm256_mul_ps(x, x), _mm256_add_ps(x, _mm256_set1_ps(1.0f)));
+  // 2^n from the exponent bits; n >= -127 after the clamp, so the biased exponent is >= 0.
+  const __m256i bits =
+      _mm256_slli_epi32(_mm256_add_epi32(_mm256_cvtps_epi32(n), _mm256_set1_epi32(127)), 23);
+  return _mm256_mul_ps(p, _mm256_castsi256_ps(bits));
+}
+
+VLPG_TARGET_AVX2 inline __m256 quick_gelu(__m256 x) {
+  const __m256 e = vector_exp(_mm256_mul_ps(x, _mm256_set1_ps(-kQuickGeluFactor)));
+  return _mm256_div_ps(x, _mm256_add_ps(e, _mm256_set1_ps(1.0f)));
 }
 
 template <int kRows>
@@ -54,7 +77,8 @@ VLPG_TARGET_AVX2 void half_tile(const GemmTile& t, int half) {
       } else {
         if (t.accumulate) value = _mm256_add_ps(value, _mm256_maskload_ps(c, mask));
       }
-      if (t.relu) value = _mm256_max_ps(value, _mm256_setzero_ps());
+      if (t.activation == Activation::kRelu) value = _mm256_max_ps(value, _mm256_setzero_ps());
+      if (t.activation == Activation::kQuickGelu) value = quick_gelu(value);
       if (whole) {
         _mm256_storeu_ps(c, value);
       } else {

@@ -1,9 +1,15 @@
 // The AVX-512 GEMM tile. Compiled for generic x86-64 with per-function target attributes and
 // only called after a run-time CPU check, so the binary still runs on older CPUs.
+// GCC 12's AVX-512 intrinsics (max, min, scalef) pass an undefined vector as the masked-off
+// source and then warn that it may be used uninitialized (GCC bug 105593, fixed in GCC 13).
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #include <immintrin.h>
+#pragma GCC diagnostic pop
 
 #include <cstdint>
 
+#include "core/perception/clip/clip_activation.h"
 #include "core/perception/clip/clip_gemm_kernels.h"
 
 #define VLPG_TARGET_AVX512 __attribute__((target("avx512f,avx512bw,avx512vl,avx2,fma")))
@@ -21,6 +27,25 @@ VLPG_TARGET_AVX512 inline __mmask16 column_mask(int base, int first, int count) 
   const int hi = first + count - base < 16 ? first + count - base : 16;
   if (hi <= lo) return 0;
   return static_cast<__mmask16>(((1u << hi) - 1u) & ~((1u << lo) - 1u));
+}
+
+// exp(x) to about 1 ulp on [-88.4, 88.4] (clamped outside): Cephes' expf, as Eigen evaluates it.
+VLPG_TARGET_AVX512 inline __m512 vector_exp(__m512 x) {
+  using E = ExpConstants;
+  x = _mm512_min_ps(_mm512_max_ps(x, _mm512_set1_ps(-E::kMax)), _mm512_set1_ps(E::kMax));
+  const __m512 n =
+      _mm512_floor_ps(_mm512_fmadd_ps(x, _mm512_set1_ps(E::kLog2e), _mm512_set1_ps(0.5f)));
+  x = _mm512_fnmadd_ps(n, _mm512_set1_ps(E::kLn2Hi), x);
+  x = _mm512_fnmadd_ps(n, _mm512_set1_ps(E::kLn2Lo), x);
+  __m512 p = _mm512_set1_ps(E::kP[0]);
+  for (int i = 1; i < 6; ++i) p = _mm512_fmadd_ps(p, x, _mm512_set1_ps(E::kP[i]));
+  p = _mm512_fmadd_ps(p, _mm512_mul_ps(x, x), _mm512_add_ps(x, _mm512_set1_ps(1.0f)));
+  return _mm512_scalef_ps(p, n);
+}
+
+VLPG_TARGET_AVX512 inline __m512 quick_gelu(__m512 x) {
+  const __m512 e = vector_exp(_mm512_mul_ps(x, _mm512_set1_ps(-kQuickGeluFactor)));
+  return _mm512_div_ps(x, _mm512_add_ps(e, _mm512_set1_ps(1.0f)));
 }
 
 template <int kRows>
@@ -47,8 +72,8 @@ VLPG_TARGET_AVX512 void tile_rows(const GemmTile& t) {
       float* c = t.c + r * t.c_stride + 16 * v;
       __m512 value = _mm512_add_ps(acc[r][v], bias);
       if (t.accumulate) value = _mm512_add_ps(value, _mm512_maskz_loadu_ps(mask, c));
-      // The masked form: GCC 12 warns that _mm512_max_ps's internal undefined source may be used.
-      if (t.relu) value = _mm512_mask_max_ps(value, 0xFFFF, value, _mm512_setzero_ps());
+      if (t.activation == Activation::kRelu) value = _mm512_max_ps(value, _mm512_setzero_ps());
+      if (t.activation == Activation::kQuickGelu) value = quick_gelu(value);
       _mm512_mask_storeu_ps(c, mask, value);
     }
   }

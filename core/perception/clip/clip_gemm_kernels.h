@@ -8,13 +8,20 @@
 
 namespace vlpg {
 
+// The function a GEMM applies to each finished output value (after its bias).
+enum class Activation {
+  kNone,
+  kRelu,       // max(x, 0).
+  kQuickGelu,  // x * sigmoid(1.702 x), CLIP's QuickGELU.
+};
+
 // Output columns per packed weight panel: two AVX-512 registers, four AVX2 ones.
 inline constexpr int kGemmPanelColumns = 32;
 
 // One micro-tile of C = A * B with B packed: for r < rows and j in [first, first + count),
 //   c[r * c_stride + j] (+)= sum_{k < depth} a[r * a_stride + k] * panel[k * kGemmPanelColumns + j]
 // adding to c when 'accumulate', overwriting it otherwise, then adding bias[j] when 'bias' is
-// not null (it points at the panel's column 0, as 'c' does) and clamping at 0 when 'relu': the
+// not null (it points at the panel's column 0, as 'c' does) and applying 'activation': the
 // last depth block of a tile finishes the layer, so its output is written once. Only columns
 // [first, first + count) are read or written. rows <= GemmKernel::max_rows.
 struct GemmTile {
@@ -29,7 +36,7 @@ struct GemmTile {
   int count;
   bool accumulate;
   const float* bias = nullptr;
-  bool relu = false;
+  Activation activation = Activation::kNone;
 };
 
 using GemmTileKernel = void (*)(const GemmTile& tile);

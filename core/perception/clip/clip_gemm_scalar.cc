@@ -1,4 +1,5 @@
 // The portable GEMM tile: plain C++ that the compiler vectorises for the baseline ISA (SSE2).
+#include "core/perception/clip/clip_activation.h"
 #include "core/perception/clip/clip_gemm_kernels.h"
 
 namespace vlpg {
@@ -21,7 +22,9 @@ void scalar_tile(const GemmTile& t) {
     for (int j = t.first; j < t.first + t.count; ++j) {
       float value = t.accumulate ? c[j] + acc[r][j] : acc[r][j];
       if (t.bias != nullptr) value += t.bias[j];
-      c[j] = t.relu && value < 0.0f ? 0.0f : value;
+      if (t.activation == Activation::kRelu && value < 0.0f) value = 0.0f;
+      if (t.activation == Activation::kQuickGelu) value = quick_gelu(value);
+      c[j] = value;
     }
   }
 }

@@ -6,11 +6,12 @@
 #include <thread>
 #include <vector>
 
+#include "core/perception/clip/clip_activation.h"
+
 namespace vlpg {
 namespace {
 
 constexpr float kLayerNormEpsilon = 1e-5f;  // nn.LayerNorm's default, as CLIP uses it.
-constexpr float kQuickGeluFactor = 1.702f;  // CLIP's QuickGELU: x * sigmoid(1.702 x).
 constexpr int kMinColumnsPerThread = 32;    // Below this a thread costs more than it saves.
 
 int64_t element_count(const TensorView& tensor) {
@@ -56,15 +57,15 @@ void gemm(const PackedMatrix& weight, const GemmInput& x, const GemmEpilogue& ep
   });
 }
 
-RowMatrix apply(const Linear& linear, const RowMatrix& x, int num_threads, bool relu) {
+RowMatrix apply(const Linear& linear, const RowMatrix& x, int num_threads, Activation activation) {
   RowMatrix y(x.rows(), linear.weight.out());
-  gemm(linear.weight, GemmInput::of(x), epilogue_of(linear, relu), y.data(),
+  gemm(linear.weight, GemmInput::of(x), epilogue_of(linear, activation), y.data(),
        static_cast<std::size_t>(y.cols()), num_threads);
   return y;
 }
 
-GemmEpilogue epilogue_of(const Linear& linear, bool relu) {
-  return GemmEpilogue{linear.bias.size() > 0 ? linear.bias.data() : nullptr, relu, false};
+GemmEpilogue epilogue_of(const Linear& linear, Activation activation) {
+  return GemmEpilogue{linear.bias.size() > 0 ? linear.bias.data() : nullptr, activation, false};
 }
 
 RowMatrix apply(const LayerNorm& norm, const RowMatrix& x) {
@@ -80,7 +81,7 @@ RowMatrix apply(const LayerNorm& norm, const RowMatrix& x) {
 }
 
 void quick_gelu(RowMatrix& x) {
-  x.array() = x.array() / (1.0f + (-kQuickGeluFactor * x.array()).exp());
+  for (Eigen::Index i = 0; i < x.size(); ++i) x.data()[i] = quick_gelu(x.data()[i]);
 }
 
 RowMatrix multi_head_attention(const Eigen::Ref<const RowMatrix>& q,

@@ -32,11 +32,12 @@ void parallel_for(int num_threads, int count, const std::function<void(int, int)
 // 'y_stride' floats apart), the output panels split over 'num_threads'.
 void gemm(const PackedMatrix& weight, const GemmInput& x, const GemmEpilogue& epilogue, float* y,
           std::size_t y_stride, int num_threads);
-// The epilogue that adds the bias of 'linear' (if any), then max(., 0) if 'relu'.
-GemmEpilogue epilogue_of(const Linear& linear, bool relu);
-// 'linear' applied to each row of 'x' (then max(., 0) if 'relu'), output columns split over
-// 'num_threads'.
-RowMatrix apply(const Linear& linear, const RowMatrix& x, int num_threads, bool relu = false);
+// The epilogue that adds the bias of 'linear' (if any), then 'activation'.
+GemmEpilogue epilogue_of(const Linear& linear, Activation activation);
+// 'linear' applied to each row of 'x', then 'activation' (in the GEMM's epilogue: no extra pass),
+// output columns split over 'num_threads'.
+RowMatrix apply(const Linear& linear, const RowMatrix& x, int num_threads,
+                Activation activation = Activation::kNone);
 // 'norm' applied to each row of 'x'.
 RowMatrix apply(const LayerNorm& norm, const RowMatrix& x);
 // x * sigmoid(1.702 x), CLIP's QuickGELU, in place.

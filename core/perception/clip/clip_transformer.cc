@@ -42,8 +42,8 @@ RowMatrix ClipTransformer::forward(RowMatrix x, bool causal, int num_threads, in
   for (int i = 0; i < end_layer; ++i) {
     const ResidualAttentionBlock& block = blocks_[i];
     x += attention(block, x, causal, num_threads, sequence_length);
-    RowMatrix hidden = apply(block.c_fc, apply(block.ln_2, x), num_threads);
-    quick_gelu(hidden);
+    const RowMatrix hidden =
+        apply(block.c_fc, apply(block.ln_2, x), num_threads, Activation::kQuickGelu);
     x += apply(block.c_proj, hidden, num_threads);
   }
   return x;

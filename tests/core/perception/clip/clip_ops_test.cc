@@ -50,6 +50,29 @@ TEST(ClipOpsTest, PackedMultiplyWritesOnlyTheColumnsAsked) {
   }
 }
 
+// The activations of the GEMM's epilogue equal the separate passes on every kernel, QuickGELU
+// (the tiles' own exp) to float rounding from -100 to 100, where exp(-1.702 x) overflows.
+TEST(ClipOpsTest, EpilogueActivationsMatchTheSeparatePasses) {
+  for (const SimdLevel level : {SimdLevel::kScalar, SimdLevel::kAvx2, SimdLevel::kAvx512}) {
+    if (!simd_level_supported(level)) continue;
+    const RowMatrix weight = RowMatrix::Random(45, 37);
+    const Linear linear{PackedMatrix(weight, level), Eigen::RowVectorXf::Random(45)};
+    RowMatrix x = RowMatrix::Random(19, 37);
+    x.row(0) = 8.0f * weight.row(0);  // Output column 0: +-8 |w_0|^2, about +-100.
+    x.row(1) = -8.0f * weight.row(0);
+    const RowMatrix plain = apply(linear, x, 1);
+    RowMatrix gelu = plain;
+    quick_gelu(gelu);
+    const RowMatrix fused = apply(linear, x, 1, Activation::kQuickGelu);
+    const float max_difference =
+        ((fused - gelu).array() / (1.0f + gelu.array().abs())).abs().maxCoeff();
+    EXPECT_LE(max_difference, 1e-6f) << simd_level_name(level);
+    EXPECT_GE(plain.cwiseAbs().maxCoeff(), 50.0f);
+    EXPECT_EQ(apply(linear, x, 2, Activation::kRelu), plain.cwiseMax(0.0f))
+        << simd_level_name(level);
+  }
+}
+
 TEST(ClipOpsTest, CausalAttentionIgnoresLaterTokens) {
   const RowMatrix q = RowMatrix::Random(5, 8), k = RowMatrix::Random(5, 8);
   const RowMatrix v = RowMatrix::Random(5, 8);
