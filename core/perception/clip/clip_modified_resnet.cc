@@ -81,9 +81,9 @@ Eigen::VectorXf ClipModifiedResNet::encode(const ClipImage& image, int num_threa
   tokens.bottomRows(grid_ * grid_) = x.pixels;
   tokens += positional_embedding_;
   const RowMatrix query = apply(q_proj_, tokens.topRows(1), num_threads);
-  const RowMatrix pooled =
-      multi_head_attention(query, apply(k_proj_, tokens, num_threads),
-                           apply(v_proj_, tokens, num_threads), heads_, false, num_threads);
+  const RowMatrix pooled = multi_head_attention(query, apply(k_proj_, tokens, num_threads),
+                                                apply(v_proj_, tokens, num_threads), heads_, false,
+                                                num_threads, q_proj_.weight.level());
   return apply(c_proj_, pooled, num_threads).transpose();
 }
 

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <thread>
 #include <vector>
 
@@ -87,28 +86,36 @@ void quick_gelu(RowMatrix& x) {
 RowMatrix multi_head_attention(const Eigen::Ref<const RowMatrix>& q,
                                const Eigen::Ref<const RowMatrix>& k,
                                const Eigen::Ref<const RowMatrix>& v, int heads, bool causal,
-                               int num_threads) {
+                               int num_threads, SimdLevel level) {
   const auto width = static_cast<int>(q.cols());
   const int head_width = width / heads;
   const float scale = 1.0f / std::sqrt(static_cast<float>(head_width));
-  RowMatrix out(q.rows(), width);
+  const auto queries = static_cast<int>(q.rows());
+  const auto keys = static_cast<int>(k.rows());
+  RowMatrix out(queries, width);
+  // Both products run on the GEMM tiles: a head's keys and values are packed as the weights
+  // (a few KB), the queries and the attention weights are the rows.
   parallel_for(num_threads, heads, [&](int begin, int end) {
+    RowMatrix scores(queries, keys);
     for (int h = begin; h < end; ++h) {
       const int c0 = h * head_width;
-      RowMatrix scores =
-          (q.middleCols(c0, head_width) * scale) * k.middleCols(c0, head_width).transpose();
-      if (causal) {
-        for (Eigen::Index i = 0; i < scores.rows(); ++i) {
-          for (Eigen::Index j = i + 1; j < scores.cols(); ++j) {
-            scores(i, j) = -std::numeric_limits<float>::infinity();
-          }
-        }
+      const PackedMatrix packed_keys(k.middleCols(c0, head_width), level);
+      packed_keys.multiply(GemmInput{q.data() + c0, static_cast<std::size_t>(q.outerStride()),
+                                     queries, head_width, 0},
+                           0, keys, scores.data(), static_cast<std::size_t>(keys));
+      for (int i = 0; i < queries; ++i) {
+        // softmax(scale * s) = exp(scale * (s - max s)) / sum; causal: keys 0..i only.
+        const int visible = causal ? std::min(i + 1, keys) : keys;
+        auto row = scores.row(i);
+        const float max = row.head(visible).maxCoeff();
+        row.head(visible) = ((row.head(visible).array() - max) * scale).exp();
+        row.head(visible) /= row.head(visible).sum();
+        row.tail(keys - visible).setZero();
       }
-      for (Eigen::Index i = 0; i < scores.rows(); ++i) {
-        scores.row(i).array() = (scores.row(i).array() - scores.row(i).maxCoeff()).exp();
-        scores.row(i) /= scores.row(i).sum();
-      }
-      out.middleCols(c0, head_width).noalias() = scores * v.middleCols(c0, head_width);
+      const PackedMatrix packed_values(v.middleCols(c0, head_width).transpose(), level);
+      packed_values.multiply(
+          GemmInput{scores.data(), static_cast<std::size_t>(keys), queries, keys, 0}, 0, head_width,
+          out.data() + c0, static_cast<std::size_t>(width));
     }
   });
   return out;

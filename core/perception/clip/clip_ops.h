@@ -44,11 +44,12 @@ RowMatrix apply(const LayerNorm& norm, const RowMatrix& x);
 void quick_gelu(RowMatrix& x);
 
 // Scaled dot-product attention of 'q' (Tq x W) over 'k' and 'v' (Tk x W), split into 'heads'
-// heads of W / heads channels; 'causal' lets query i see keys 0..i only. Returns Tq x W.
+// heads of W / heads channels; 'causal' lets query i see keys 0..i only. Returns Tq x W. The
+// products run on the GEMM kernels of 'level' (resolved: not kAuto).
 RowMatrix multi_head_attention(const Eigen::Ref<const RowMatrix>& q,
                                const Eigen::Ref<const RowMatrix>& k,
                                const Eigen::Ref<const RowMatrix>& v, int heads, bool causal,
-                               int num_threads);
+                               int num_threads, SimdLevel level);
 
 // The tensor 'name' of 'weights' as a rows x cols matrix (rows * cols values of any shape).
 RowMatrix load_matrix(const TensorMap& weights, const std::string& name, int rows, int cols);

@@ -29,9 +29,9 @@ RowMatrix ClipTransformer::attention(const ResidualAttentionBlock& block, const 
   RowMatrix heads(rows, width_);
   for (int s = 0; s < rows; s += length) {
     const auto sequence = qkv.middleRows(s, length);
-    heads.middleRows(s, length) =
-        multi_head_attention(sequence.leftCols(width_), sequence.middleCols(width_, width_),
-                             sequence.rightCols(width_), heads_, causal, num_threads);
+    heads.middleRows(s, length) = multi_head_attention(
+        sequence.leftCols(width_), sequence.middleCols(width_, width_), sequence.rightCols(width_),
+        heads_, causal, num_threads, block.in_proj.weight.level());
   }
   return apply(block.out_proj, heads, num_threads);
 }

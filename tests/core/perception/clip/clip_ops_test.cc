@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
 
 namespace vlpg {
 namespace {
@@ -73,15 +74,63 @@ TEST(ClipOpsTest, EpilogueActivationsMatchTheSeparatePasses) {
   }
 }
 
+// Attention by its definition, one head at a time.
+RowMatrix naive_attention(const RowMatrix& q, const RowMatrix& k, const RowMatrix& v, int heads,
+                          bool causal) {
+  const auto head_width = static_cast<int>(q.cols()) / heads;
+  RowMatrix out(q.rows(), q.cols());
+  for (int h = 0; h < heads; ++h) {
+    const int c0 = h * head_width;
+    RowMatrix scores = q.middleCols(c0, head_width) * k.middleCols(c0, head_width).transpose() /
+                       std::sqrt(static_cast<float>(head_width));
+    for (Eigen::Index i = 0; i < scores.rows(); ++i) {
+      for (Eigen::Index j = 0; j < scores.cols(); ++j) {
+        scores(i, j) = causal && j > i ? 0.0f : std::exp(scores(i, j));
+      }
+      scores.row(i) /= scores.row(i).sum();
+    }
+    out.middleCols(c0, head_width) = scores * v.middleCols(c0, head_width);
+  }
+  return out;
+}
+
+// Every kernel reproduces the definition: keys off the tile and panel sizes, more queries than
+// keys, three heads, causal and not, on 1 and 2 threads.
+TEST(ClipOpsTest, AttentionMatchesTheDefinitionOnEveryKernel) {
+  for (const SimdLevel level : {SimdLevel::kScalar, SimdLevel::kAvx2, SimdLevel::kAvx512}) {
+    if (!simd_level_supported(level)) continue;
+    for (const auto& [queries, keys] :
+         {std::pair{50, 50}, std::pair{1, 50}, std::pair{77, 77}, std::pair{13, 5}}) {
+      const RowMatrix q = RowMatrix::Random(queries, 60), k = RowMatrix::Random(keys, 60);
+      const RowMatrix v = RowMatrix::Random(keys, 60);
+      for (const bool causal : {false, true}) {
+        if (causal && queries != keys) continue;
+        const RowMatrix expected = naive_attention(q, k, v, 3, causal);
+        for (const int threads : {1, 2}) {
+          EXPECT_LE((multi_head_attention(q, k, v, 3, causal, threads, level) - expected)
+                        .cwiseAbs()
+                        .maxCoeff(),
+                    1e-5f)
+              << simd_level_name(level) << ": " << queries << " x " << keys << " causal " << causal
+              << ", " << threads << " threads";
+        }
+      }
+    }
+  }
+}
+
 TEST(ClipOpsTest, CausalAttentionIgnoresLaterTokens) {
-  const RowMatrix q = RowMatrix::Random(5, 8), k = RowMatrix::Random(5, 8);
-  const RowMatrix v = RowMatrix::Random(5, 8);
-  const RowMatrix full = multi_head_attention(q, k, v, 2, true, 1);
-  const RowMatrix prefix =
-      multi_head_attention(q.topRows(3), k.topRows(3), v.topRows(3), 2, true, 1);
-  EXPECT_LE((full.topRows(3) - prefix).cwiseAbs().maxCoeff(), 1e-6f);
-  // The first token attends to itself only.
-  EXPECT_LE((full.row(0) - v.row(0)).cwiseAbs().maxCoeff(), 1e-6f);
+  for (const SimdLevel level : {SimdLevel::kScalar, SimdLevel::kAvx2, SimdLevel::kAvx512}) {
+    if (!simd_level_supported(level)) continue;
+    const RowMatrix q = RowMatrix::Random(5, 8), k = RowMatrix::Random(5, 8);
+    const RowMatrix v = RowMatrix::Random(5, 8);
+    const RowMatrix full = multi_head_attention(q, k, v, 2, true, 1, level);
+    const RowMatrix prefix =
+        multi_head_attention(q.topRows(3), k.topRows(3), v.topRows(3), 2, true, 1, level);
+    EXPECT_LE((full.topRows(3) - prefix).cwiseAbs().maxCoeff(), 1e-6f);
+    // The first token attends to itself only.
+    EXPECT_LE((full.row(0) - v.row(0)).cwiseAbs().maxCoeff(), 1e-6f);
+  }
 }
 
 TEST(ClipOpsTest, LayerNormAndQuickGelu) {
