@@ -1,6 +1,7 @@
 // CLIP's forward pass at the published shapes with random weights (built in memory, no file):
 // ViT-B/32 and RN50 at 224 x 224, one image and one text, on 1 and 2 threads, and the MaskCLIP
-// detector on a 224 x 224 frame with its time relative to one plain image encoding.
+// detector on a 224 x 224 frame with its time relative to one plain image encoding; batches of
+// 1 to 8 frames. CPU times are the whole process's (all threads of a pass).
 // Targets (issue 8): <= 120 ms per image, <= 10 ms per text on one core.
 #include <benchmark/benchmark.h>
 
@@ -10,6 +11,7 @@
 #include <opencv2/core.hpp>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "core/perception/clip/clip_detector.h"
 #include "core/perception/clip/clip_encoder.h"
@@ -45,6 +47,16 @@ void BM_EncodeImage(benchmark::State& state) {
   const auto clip = encoder(static_cast<Arch>(state.range(0)), static_cast<int>(state.range(1)));
   const ClipImage image = random_image(clip->model().config().image_resolution);
   for (auto _ : state) benchmark::DoNotOptimize(clip->model().encode_image(image));
+}
+
+// encode_images of range(2) frames in one call; divide by the frames for the time per frame (a ViT
+// stacks the frames' tokens in each GEMM: one pass over the weights for up to 7 frames; a ResNet
+// runs them one by one).
+void BM_EncodeImages(benchmark::State& state) {
+  const auto clip = encoder(static_cast<Arch>(state.range(0)), static_cast<int>(state.range(1)));
+  const std::vector<ClipImage> images(static_cast<size_t>(state.range(2)),
+                                      random_image(clip->model().config().image_resolution));
+  for (auto _ : state) benchmark::DoNotOptimize(clip->model().encode_images(images));
 }
 
 // range(2): 0 for a short prompt ("a photo of a stove.", 7 tokens), 1 for all 77 positions.
@@ -86,11 +98,19 @@ BENCHMARK(BM_EncodeImage)
     ->ArgNames({"rn50", "threads"})
     ->ArgsProduct({{kVitB32, kRN50}, {1, 2}})
     ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
+BENCHMARK(BM_EncodeImages)
+    ->ArgNames({"rn50", "threads", "frames"})
+    ->ArgsProduct({{kVitB32, kRN50}, {1}, {1, 2, 4, 6, 8}})
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
     ->UseRealTime();
 BENCHMARK(BM_EncodeText)
     ->ArgNames({"rn50", "threads", "full77"})
     ->ArgsProduct({{kVitB32, kRN50}, {1, 2}, {0, 1}})
     ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
     ->UseRealTime();
 BENCHMARK(BM_Detect)
     ->ArgNames({"rn50", "threads"})
