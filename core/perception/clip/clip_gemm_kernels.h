@@ -8,13 +8,22 @@
 
 namespace vlpg {
 
+// The function a GEMM applies to each finished output value (after its bias).
+enum class Activation {
+  kNone,
+  kRelu,       // max(x, 0).
+  kQuickGelu,  // x * sigmoid(1.702 x), CLIP's QuickGELU.
+};
+
 // Output columns per packed weight panel: two AVX-512 registers, four AVX2 ones.
 inline constexpr int kGemmPanelColumns = 32;
 
 // One micro-tile of C = A * B with B packed: for r < rows and j in [first, first + count),
 //   c[r * c_stride + j] (+)= sum_{k < depth} a[r * a_stride + k] * panel[k * kGemmPanelColumns + j]
-// adding to c when 'accumulate', overwriting it otherwise. 'c' points at the panel's column 0;
-// only columns [first, first + count) are read or written. rows <= GemmKernel::max_rows.
+// adding to c when 'accumulate', overwriting it otherwise, then adding bias[j] when 'bias' is
+// not null (it points at the panel's column 0, as 'c' does) and applying 'activation': the
+// last depth block of a tile finishes the layer, so its output is written once. Only columns
+// [first, first + count) are read or written. rows <= GemmKernel::max_rows.
 struct GemmTile {
   const float* a;
   std::size_t a_stride;
@@ -26,6 +35,8 @@ struct GemmTile {
   int first;
   int count;
   bool accumulate;
+  const float* bias = nullptr;
+  Activation activation = Activation::kNone;
 };
 
 using GemmTileKernel = void (*)(const GemmTile& tile);

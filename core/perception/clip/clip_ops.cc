@@ -2,15 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <thread>
 #include <vector>
+
+#include "core/perception/clip/clip_activation.h"
 
 namespace vlpg {
 namespace {
 
 constexpr float kLayerNormEpsilon = 1e-5f;  // nn.LayerNorm's default, as CLIP uses it.
-constexpr float kQuickGeluFactor = 1.702f;  // CLIP's QuickGELU: x * sigmoid(1.702 x).
 constexpr int kMinColumnsPerThread = 32;    // Below this a thread costs more than it saves.
 
 int64_t element_count(const TensorView& tensor) {
@@ -44,21 +44,27 @@ void parallel_for(int num_threads, int count, const std::function<void(int, int)
   for (std::thread& worker : workers) worker.join();
 }
 
-RowMatrix apply(const Linear& linear, const RowMatrix& x, int num_threads) {
-  const int out = linear.weight.out();
-  RowMatrix y(x.rows(), out);
+void gemm(const PackedMatrix& weight, const GemmInput& x, const GemmEpilogue& epilogue, float* y,
+          std::size_t y_stride, int num_threads) {
+  const int out = weight.out();
   // Threads take whole panels, so no two write the same cache lines.
   const int panels = (out + kGemmPanelColumns - 1) / kGemmPanelColumns;
   const int threads = std::min(num_threads, std::max(1, out / kMinColumnsPerThread));
   parallel_for(threads, panels, [&](int first_panel, int end_panel) {
-    const int begin = first_panel * kGemmPanelColumns;
-    const int end = std::min(out, end_panel * kGemmPanelColumns);
-    linear.weight.multiply(x, begin, end, y);
-    if (linear.bias.size() > 0) {
-      y.middleCols(begin, end - begin).rowwise() += linear.bias.segment(begin, end - begin);
-    }
+    weight.multiply(x, first_panel * kGemmPanelColumns,
+                    std::min(out, end_panel * kGemmPanelColumns), y, y_stride, epilogue);
   });
+}
+
+RowMatrix apply(const Linear& linear, const RowMatrix& x, int num_threads, Activation activation) {
+  RowMatrix y(x.rows(), linear.weight.out());
+  gemm(linear.weight, GemmInput::of(x), epilogue_of(linear, activation), y.data(),
+       static_cast<std::size_t>(y.cols()), num_threads);
   return y;
+}
+
+GemmEpilogue epilogue_of(const Linear& linear, Activation activation) {
+  return GemmEpilogue{linear.bias.size() > 0 ? linear.bias.data() : nullptr, activation, false};
 }
 
 RowMatrix apply(const LayerNorm& norm, const RowMatrix& x) {
@@ -74,34 +80,42 @@ RowMatrix apply(const LayerNorm& norm, const RowMatrix& x) {
 }
 
 void quick_gelu(RowMatrix& x) {
-  x.array() = x.array() / (1.0f + (-kQuickGeluFactor * x.array()).exp());
+  for (Eigen::Index i = 0; i < x.size(); ++i) x.data()[i] = quick_gelu(x.data()[i]);
 }
 
 RowMatrix multi_head_attention(const Eigen::Ref<const RowMatrix>& q,
                                const Eigen::Ref<const RowMatrix>& k,
                                const Eigen::Ref<const RowMatrix>& v, int heads, bool causal,
-                               int num_threads) {
+                               int num_threads, SimdLevel level) {
   const auto width = static_cast<int>(q.cols());
   const int head_width = width / heads;
   const float scale = 1.0f / std::sqrt(static_cast<float>(head_width));
-  RowMatrix out(q.rows(), width);
+  const auto queries = static_cast<int>(q.rows());
+  const auto keys = static_cast<int>(k.rows());
+  RowMatrix out(queries, width);
+  // Both products run on the GEMM tiles: a head's keys and values are packed as the weights
+  // (a few KB), the queries and the attention weights are the rows.
   parallel_for(num_threads, heads, [&](int begin, int end) {
+    RowMatrix scores(queries, keys);
     for (int h = begin; h < end; ++h) {
       const int c0 = h * head_width;
-      RowMatrix scores =
-          (q.middleCols(c0, head_width) * scale) * k.middleCols(c0, head_width).transpose();
-      if (causal) {
-        for (Eigen::Index i = 0; i < scores.rows(); ++i) {
-          for (Eigen::Index j = i + 1; j < scores.cols(); ++j) {
-            scores(i, j) = -std::numeric_limits<float>::infinity();
-          }
-        }
+      const PackedMatrix packed_keys(k.middleCols(c0, head_width), level);
+      packed_keys.multiply(GemmInput{q.data() + c0, static_cast<std::size_t>(q.outerStride()),
+                                     queries, head_width, 0},
+                           0, keys, scores.data(), static_cast<std::size_t>(keys));
+      for (int i = 0; i < queries; ++i) {
+        // softmax(scale * s) = exp(scale * (s - max s)) / sum; causal: keys 0..i only.
+        const int visible = causal ? std::min(i + 1, keys) : keys;
+        auto row = scores.row(i);
+        const float max = row.head(visible).maxCoeff();
+        row.head(visible) = ((row.head(visible).array() - max) * scale).exp();
+        row.head(visible) /= row.head(visible).sum();
+        row.tail(keys - visible).setZero();
       }
-      for (Eigen::Index i = 0; i < scores.rows(); ++i) {
-        scores.row(i).array() = (scores.row(i).array() - scores.row(i).maxCoeff()).exp();
-        scores.row(i) /= scores.row(i).sum();
-      }
-      out.middleCols(c0, head_width).noalias() = scores * v.middleCols(c0, head_width);
+      const PackedMatrix packed_values(v.middleCols(c0, head_width).transpose(), level);
+      packed_values.multiply(
+          GemmInput{scores.data(), static_cast<std::size_t>(keys), queries, keys, 0}, 0, head_width,
+          out.data() + c0, static_cast<std::size_t>(width));
     }
   });
   return out;

@@ -28,19 +28,28 @@ struct LayerNorm {
 // first on the calling thread. Each chunk must write disjoint memory.
 void parallel_for(int num_threads, int count, const std::function<void(int, int)>& fn);
 
-// 'linear' applied to each row of 'x', output columns split over 'num_threads'.
-RowMatrix apply(const Linear& linear, const RowMatrix& x, int num_threads);
+// y = epilogue(x * weight^T) for the x.rows x weight.out() row-major matrix at 'y' (rows
+// 'y_stride' floats apart), the output panels split over 'num_threads'.
+void gemm(const PackedMatrix& weight, const GemmInput& x, const GemmEpilogue& epilogue, float* y,
+          std::size_t y_stride, int num_threads);
+// The epilogue that adds the bias of 'linear' (if any), then 'activation'.
+GemmEpilogue epilogue_of(const Linear& linear, Activation activation);
+// 'linear' applied to each row of 'x', then 'activation' (in the GEMM's epilogue: no extra pass),
+// output columns split over 'num_threads'.
+RowMatrix apply(const Linear& linear, const RowMatrix& x, int num_threads,
+                Activation activation = Activation::kNone);
 // 'norm' applied to each row of 'x'.
 RowMatrix apply(const LayerNorm& norm, const RowMatrix& x);
 // x * sigmoid(1.702 x), CLIP's QuickGELU, in place.
 void quick_gelu(RowMatrix& x);
 
 // Scaled dot-product attention of 'q' (Tq x W) over 'k' and 'v' (Tk x W), split into 'heads'
-// heads of W / heads channels; 'causal' lets query i see keys 0..i only. Returns Tq x W.
+// heads of W / heads channels; 'causal' lets query i see keys 0..i only. Returns Tq x W. The
+// products run on the GEMM kernels of 'level' (resolved: not kAuto).
 RowMatrix multi_head_attention(const Eigen::Ref<const RowMatrix>& q,
                                const Eigen::Ref<const RowMatrix>& k,
                                const Eigen::Ref<const RowMatrix>& v, int heads, bool causal,
-                               int num_threads);
+                               int num_threads, SimdLevel level);
 
 // The tensor 'name' of 'weights' as a rows x cols matrix (rows * cols values of any shape).
 RowMatrix load_matrix(const TensorMap& weights, const std::string& name, int rows, int cols);

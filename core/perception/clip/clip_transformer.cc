@@ -29,9 +29,9 @@ RowMatrix ClipTransformer::attention(const ResidualAttentionBlock& block, const 
   RowMatrix heads(rows, width_);
   for (int s = 0; s < rows; s += length) {
     const auto sequence = qkv.middleRows(s, length);
-    heads.middleRows(s, length) =
-        multi_head_attention(sequence.leftCols(width_), sequence.middleCols(width_, width_),
-                             sequence.rightCols(width_), heads_, causal, num_threads);
+    heads.middleRows(s, length) = multi_head_attention(
+        sequence.leftCols(width_), sequence.middleCols(width_, width_), sequence.rightCols(width_),
+        heads_, causal, num_threads, block.in_proj.weight.level());
   }
   return apply(block.out_proj, heads, num_threads);
 }
@@ -42,8 +42,8 @@ RowMatrix ClipTransformer::forward(RowMatrix x, bool causal, int num_threads, in
   for (int i = 0; i < end_layer; ++i) {
     const ResidualAttentionBlock& block = blocks_[i];
     x += attention(block, x, causal, num_threads, sequence_length);
-    RowMatrix hidden = apply(block.c_fc, apply(block.ln_2, x), num_threads);
-    quick_gelu(hidden);
+    const RowMatrix hidden =
+        apply(block.c_fc, apply(block.ln_2, x), num_threads, Activation::kQuickGelu);
     x += apply(block.c_proj, hidden, num_threads);
   }
   return x;
