@@ -21,12 +21,15 @@
 #include "server/robot/remote_robot_driver.h"
 #include "server/robot/ros2/ros2_robot_driver.h"
 #include "server/robot/sim_robot_driver.h"
+#include "server/service/graph_view_sink.h"
 #include "server/service/ros2_serve_options.h"
 #include "server/service/world_ground_truth.h"
 #include "server/world/world_json.h"
 
 namespace vlpg::server {
 namespace {
+
+constexpr std::uint64_t kViewEncoderSeed = 7;  // The simulated encoder's noise, as explore's.
 
 http::HttpServerOptions server_options(const ServeOptions& o) {
   http::HttpServerOptions s;
@@ -55,25 +58,12 @@ void register_routes(http::Router& router, ServeContext& context,
   });
 }
 
-MissionService::Hooks mission_hooks(GraphService& graph, http::JsonLog& log) {
+MissionService::Hooks mission_hooks(GraphService& graph, ViewSink& views) {
   MissionService::Hooks hooks;
   hooks.query = [&graph](const std::string& object, const ViewpointQueryOptions& options) {
     return graph.query(object, options);
   };
-  // The simulator's views embed in the simulated encoder's space only; with CLIP the graph
-  // grows from the nodes robots POST.
-  if (!graph.embeds_images()) {
-    // Consecutive views of the one robot, linked by odometry edges as exploration links them.
-    auto previous = std::make_shared<std::optional<NodeId>>();
-    hooks.offer_node = [&graph, &log, previous](const NodeInput& input) {
-      try {
-        const InsertResult inserted = graph.insert_node(input, *previous);
-        if (inserted.inserted()) *previous = inserted.id;
-      } catch (const std::exception& e) {  // A view is not worth a mission; log and go on.
-        log.warn("a mission view was not added to the graph", {{"error", e.what()}});
-      }
-    };
-  }
+  hooks.views = &views;
   hooks.with_store = [&graph](const std::function<void(MissionStore&)>& work) {
     graph.with_mission_store(work);
   };
@@ -213,10 +203,12 @@ int serve(const ServeOptions& options, http::JsonLog& log) {
   std::unique_ptr<robot::ros2::Ros2Link> ros2_link;
   if (options.robot == "ros2") ros2_link = std::make_unique<robot::ros2::Ros2Link>(ros2, log);
   const MissionServiceOptions mission = mission_options(options, *graph);
+  // Every robot's frames, with every encoder, grow the graph while it works.
+  GraphViewSink views(*graph, graph->frame_embedding(kViewEncoderSeed), log);
   // The world is the simulator's, and the truth of a simulated remote robot that reports its
   // true pose; a real robot reports none, so nothing is scored.
   MissionService missions(mission_robot(*graph, mission, link.get(), ros2_link.get(), ros2),
-                          mission_hooks(*graph, log), hub, log, mission,
+                          mission_hooks(*graph, views), hub, log, mission,
                           std::make_unique<WorldGroundTruth>(graph->world(), mission.robot.camera));
   register_mission_routes(router, missions);
   register_robot_routes(router, missions, link.get(), ros2_link.get());

@@ -29,7 +29,6 @@ class RemoteRobotDriver final : public RobotDriver {
   std::optional<cv::Mat> take_frame() override;
   std::optional<cv::Mat> latest_frame() override;
   std::optional<Pose2> true_pose() const override;
-  std::optional<GraphView> graph_view(std::uint64_t) override { return std::nullopt; }
 
  private:
   RobotLink& link_;

@@ -5,19 +5,11 @@
 #include <opencv2/core.hpp>
 #include <optional>
 #include <string>
-#include <vector>
 
 #include "core/geometry/pose2.h"
 #include "core/nav/robot.h"
 
 namespace vlpg::server::robot {
-
-// A view to offer to the VLPG: where the camera was and what it saw, embedded.
-struct GraphView {
-  double stamp_s = 0.0;
-  Pose2 pose;
-  std::vector<float> embedding;
-};
 
 // What the mission service needs of a robot beyond the core Robot interface: the control
 // cycle's clock, whether a mission can run, the frames to stream and, in simulation, the truth.
@@ -49,9 +41,6 @@ class RobotDriver {
   // The true pose: simulation only (the in-process robot, or a simulated remote one that
   // reports it).
   virtual std::optional<Pose2> true_pose() const = 0;
-  // A view to offer to the VLPG while a mission runs: the in-process simulator only (remote
-  // robots POST their nodes).
-  virtual std::optional<GraphView> graph_view(std::uint64_t seed) = 0;
 };
 
 }  // namespace vlpg::server::robot

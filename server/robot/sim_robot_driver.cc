@@ -23,8 +23,7 @@ double validated_rate(double sim_rate) {
 SimRobotDriver::SimRobotDriver(World world, const Pose2& start,
                                const SimulatedRobotOptions& options, double sim_rate,
                                std::shared_ptr<const Detector> frame_detector)
-    : encoder_(world.objects, SimEncoderOptions{}),
-      robot_(std::move(world), start, options, std::move(frame_detector)),
+    : robot_(std::move(world), start, options, std::move(frame_detector)),
       sim_rate_(validated_rate(sim_rate)),
       next_wall_(SteadyClock::now()) {}
 
@@ -45,11 +44,6 @@ void SimRobotDriver::interrupt() {
   const std::lock_guard<std::mutex> lock(mutex_);
   interrupted_ = true;
   wake_.notify_all();
-}
-
-std::optional<GraphView> SimRobotDriver::graph_view(std::uint64_t seed) {
-  return GraphView{robot_.now_s(), robot_.state().pose,
-                   encoder_.encode_view(robot_.view(), robot_.world(), seed)};
 }
 
 }  // namespace vlpg::server::robot

@@ -7,7 +7,6 @@
 #include <mutex>
 
 #include "core/perception/detector.h"
-#include "core/sim/sim_encoder.h"
 #include "core/sim/simulated_robot.h"
 #include "server/robot/robot_driver.h"
 
@@ -17,7 +16,6 @@ namespace vlpg::server::robot {
 // simulated seconds per wall second.
 class SimRobotDriver final : public RobotDriver {
  public:
-  // The views offered to the VLPG are embedded by the simulated encoder of 'world''s objects.
   // A 'frame_detector' detects in the painted frames (CLIP); null: the simulated detector.
   // Throws std::invalid_argument for bad options, a 'start' in collision or sim_rate <= 0.
   SimRobotDriver(World world, const Pose2& start, const SimulatedRobotOptions& options,
@@ -32,10 +30,8 @@ class SimRobotDriver final : public RobotDriver {
   std::optional<cv::Mat> take_frame() override { return robot_.render_frame(); }
   std::optional<cv::Mat> latest_frame() override { return robot_.render_frame(); }
   std::optional<Pose2> true_pose() const override { return robot_.true_pose(); }
-  std::optional<GraphView> graph_view(std::uint64_t seed) override;
 
  private:
-  SimEncoder encoder_;  // Before robot_, which takes the world.
   SimulatedRobot robot_;
   double sim_rate_;
   std::chrono::steady_clock::time_point next_wall_;

@@ -8,6 +8,7 @@
 #include "core/perception/clip/clip_encoder.h"
 #include "core/perception/clip_frame_detector.h"
 #include "core/perception/query_prompt.h"
+#include "core/sim/sim_frame_embedding.h"
 #include "server/api/pose_json.h"
 #include "server/cli/explore_command.h"
 #include "server/cli/perception_options.h"
@@ -148,6 +149,13 @@ std::vector<float> GraphService::embed_image(const cv::Mat& image) const {
         "the simulated encoder cannot embed camera frames (use --perception clip)");
   }
   return encoder_->encode_image(image);
+}
+
+FrameEmbedding GraphService::frame_embedding(std::uint64_t seed) const {
+  if (const auto* sim = dynamic_cast<const SimEncoder*>(encoder_.get())) {
+    return sim_view_embedding(*sim, seed);
+  }
+  return pixel_embedding(*encoder_);
 }
 
 GraphSummary GraphService::summary() const {

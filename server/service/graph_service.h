@@ -19,6 +19,7 @@
 #include "core/map/occupancy_grid.h"
 #include "core/perception/detector.h"
 #include "core/perception/encoder.h"
+#include "core/perception/frame_embedding.h"
 #include "core/sim/sim_encoder.h"
 #include "core/sim/world.h"
 #include "db/graph_store.h"
@@ -80,6 +81,10 @@ class GraphService {
   // 'image' (8-bit BGR) embedded by the graph's encoder. Throws std::logic_error when
   // !embeds_images().
   std::vector<float> embed_image(const cv::Mat& image) const;
+  // How the robot's frames become this graph's embeddings: the simulated encoder reads a
+  // frame's privileged view (its noise seeded 'seed' + the frame's sequence), any other encoder
+  // its pixels. Valid while this service lives.
+  FrameEmbedding frame_embedding(std::uint64_t seed) const;
 
   // Live nodes by ascending id: 'limit' of them from 'offset', and how many there are.
   std::pair<std::vector<Node>, std::size_t> nodes(std::size_t offset, std::size_t limit) const;

@@ -219,9 +219,9 @@ void MissionService::step_active() {
   publish_pose();
   const double now = robot.now_s();
   frames_.on_cycle(*driver_, now, active_.get());
-  if (active_ && options_.node_period_s > 0.0 && hooks_.offer_node && now + 1e-9 >= next_node_s_) {
+  if (active_ && options_.node_period_s > 0.0 && hooks_.views && now + 1e-9 >= next_node_s_) {
     next_node_s_ = now + options_.node_period_s;
-    offer_view(now);
+    offer_view();
   }
 }
 
@@ -237,9 +237,14 @@ void MissionService::end_if_done() {
   cancel_running_ = false;
 }
 
-void MissionService::offer_view(double now) {
-  const std::optional<robot::GraphView> view = driver_->graph_view(++node_seed_);
-  if (view) hooks_.offer_node({now, view->pose, view->embedding});
+void MissionService::offer_view() {
+  // Another connection's poses are in another odometry frame: no edge across it.
+  if (driver_->session() != views_session_) {
+    views_session_ = driver_->session();
+    hooks_.views->break_chain();
+  }
+  const std::optional<CameraFrame> frame = driver_->robot().latest_frame();
+  if (frame) hooks_.views->offer(*frame);
 }
 
 void MissionService::publish_pose() {

@@ -27,6 +27,7 @@
 #include "server/service/mission_event_recorder.h"
 #include "server/service/mission_run.h"
 #include "server/service/mission_service_options.h"
+#include "server/service/view_sink.h"
 
 namespace vlpg::server {
 
@@ -51,8 +52,9 @@ class MissionService {
     std::function<ViewpointQueryResult(const std::string& object,
                                        const ViewpointQueryOptions& options)>
         query;
-    // Offers a view to the VLPG (novelty rule and persistence are the owner's); may be empty.
-    std::function<void(const NodeInput& input)> offer_node;
+    // Where the frames seen at the node period go (embedded and offered to the VLPG); may be
+    // null (no views offered).
+    ViewSink* views = nullptr;
     // Runs 'work' with the file's MissionStore, serialized with every other write of the file.
     MissionEventRecorder::WithStore with_store;
     SiteId site;
@@ -106,7 +108,7 @@ class MissionService {
   void step_active();
   void end_if_done();
   void publish_pose();
-  void offer_view(double now);
+  void offer_view();
 
   Hooks hooks_;
   std::shared_ptr<http::StreamHub> hub_;
@@ -128,8 +130,8 @@ class MissionService {
   std::atomic<double> sim_now_s_{0.0};  // The robot's clock, for other threads.
   std::unique_ptr<MissionRun> active_;  // Worker thread only.
   double next_node_s_ = 0.0;
-  std::uint64_t node_seed_ = 0;
-  bool fresh_ = true;  // The last cycle brought a new robot state.
+  std::uint64_t views_session_ = 0;  // The robot connection the views' odometry chain is of.
+  bool fresh_ = true;                // The last cycle brought a new robot state.
   std::thread worker_;
 };
 

@@ -32,7 +32,6 @@ class Ros2RobotDriver final : public RobotDriver {
   std::optional<cv::Mat> take_frame() override;
   std::optional<cv::Mat> latest_frame() override;
   std::optional<Pose2> true_pose() const override { return std::nullopt; }
-  std::optional<GraphView> graph_view(std::uint64_t) override { return std::nullopt; }
 
  private:
   Ros2Link& link_;
