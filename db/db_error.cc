@@ -30,6 +30,8 @@ const char* to_string(DbErrorCode code) {
       return "kUnknownNode";
     case DbErrorCode::kUnknownMission:
       return "kUnknownMission";
+    case DbErrorCode::kUnknownExploration:
+      return "kUnknownExploration";
     case DbErrorCode::kDuplicateNode:
       return "kDuplicateNode";
     case DbErrorCode::kInvalidMap:

@@ -22,6 +22,7 @@ enum class DbErrorCode {
   kUnknownNode,         // No node has the given id in the given graph.
   kDuplicateNode,       // A node with the given id already exists in the graph.
   kUnknownMission,      // No mission has the given id.
+  kUnknownExploration,  // No exploration has the given id.
   kInvalidMap,          // A map's size, resolution, origin or cells are inconsistent.
   kCorruptRow,          // A stored row cannot be decoded (e.g. blob length != 4 * dim).
   kSchemaTooNew,        // The file's schema_version is newer than this code knows.

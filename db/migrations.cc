@@ -107,10 +107,48 @@ constexpr std::string_view kSchemaV3 = R"sql(
 ALTER TABLE graphs ADD COLUMN revision INTEGER NOT NULL DEFAULT 0;
 )sql";
 
-constexpr std::array<Migration, 3> kMigrations = {{
+// Schema v4: explorations, the robot's other activity. Their events join the missions' in
+// mission_events (one seq over every activity, so one resync by seq covers both): the table is
+// rebuilt with mission_id nullable and exploration_id beside it, exactly one of them set, seq
+// values kept.
+constexpr std::string_view kSchemaV4 = R"sql(
+CREATE TABLE explorations (
+  id INTEGER PRIMARY KEY AUTOINCREMENT,
+  site_id INTEGER NOT NULL REFERENCES sites(id),
+  state TEXT NOT NULL CHECK (state IN ('accepted', 'executing', 'canceling', 'succeeded',
+                                       'canceled', 'aborted')),
+  reason TEXT NOT NULL DEFAULT '',
+  bounds TEXT NOT NULL DEFAULT '{}',
+  progress TEXT NOT NULL DEFAULT '{}',
+  result TEXT NOT NULL DEFAULT '{}',
+  created_at TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ', 'now')),
+  started_at TEXT,
+  ended_at TEXT,
+  updated_at TEXT NOT NULL DEFAULT (strftime('%Y-%m-%dT%H:%M:%fZ', 'now'))
+);
+CREATE INDEX explorations_state ON explorations(state);
+CREATE TABLE activity_events (
+  seq INTEGER PRIMARY KEY AUTOINCREMENT,
+  mission_id INTEGER REFERENCES missions(id),
+  exploration_id INTEGER REFERENCES explorations(id),
+  stamp REAL NOT NULL,
+  type TEXT NOT NULL CHECK (length(type) > 0),
+  payload TEXT NOT NULL DEFAULT '{}',
+  CHECK ((mission_id IS NULL) <> (exploration_id IS NULL))
+);
+INSERT INTO activity_events(seq, mission_id, stamp, type, payload)
+  SELECT seq, mission_id, stamp, type, payload FROM mission_events ORDER BY seq;
+DROP TABLE mission_events;
+ALTER TABLE activity_events RENAME TO mission_events;
+CREATE INDEX mission_events_mission ON mission_events(mission_id, seq);
+CREATE INDEX mission_events_exploration ON mission_events(exploration_id, seq);
+)sql";
+
+constexpr std::array<Migration, 4> kMigrations = {{
     {1, "pose graph: sites, encoders, graphs, nodes, edges, maps", kSchemaV1},
     {2, "missions and mission events", kSchemaV2},
     {3, "graph revisions", kSchemaV3},
+    {4, "explorations; their events beside the missions'", kSchemaV4},
 }};
 
 constexpr std::string_view kCreateVersionTable = R"sql(

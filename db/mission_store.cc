@@ -112,13 +112,15 @@ std::vector<MissionEventRow> MissionStore::events_after(std::int64_t after_seq,
                                                         std::optional<std::int64_t> mission,
                                                         int limit) {
   Statement q = db_.prepare(
-      "SELECT seq, mission_id, stamp, type, payload FROM mission_events WHERE seq > ?1 AND "
-      "(?2 = 0 OR mission_id = ?2) ORDER BY seq LIMIT ?3");
+      "SELECT seq, COALESCE(mission_id, 0), exploration_id, stamp, type, payload FROM "
+      "mission_events WHERE seq > ?1 AND (?2 = 0 OR mission_id = ?2) ORDER BY seq LIMIT ?3");
   q.bind(1, after_seq).bind(2, mission.value_or(0)).bind(3, limit);
   std::vector<MissionEventRow> rows;
   while (q.step()) {
-    rows.push_back({q.column_int64(0), q.column_int64(1), q.column_double(2), q.column_text(3),
-                    q.column_text(4)});
+    MissionEventRow row{q.column_int64(0),  q.column_int64(1), std::nullopt,
+                        q.column_double(3), q.column_text(4),  q.column_text(5)};
+    if (!q.column_is_null(2)) row.exploration_id = q.column_int64(2);
+    rows.push_back(std::move(row));
   }
   return rows;
 }

@@ -31,7 +31,8 @@ struct MissionRow {
 // One stored mission event; 'seq' increases over every event of the file.
 struct MissionEventRow {
   std::int64_t seq = 0;
-  std::int64_t mission_id = 0;
+  std::int64_t mission_id = 0;                 // 0 for an exploration's event.
+  std::optional<std::int64_t> exploration_id;  // Set for an exploration's event (schema v4).
   double stamp_s = 0.0;
   std::string type;     // A MissionEventKind's name, as stored (files outlive builds).
   std::string payload;  // JSON text.
@@ -61,7 +62,8 @@ class MissionStore {
   // Newest first; only 'state' when set; at most 'limit' rows with id < 'before_id' (0: any).
   std::vector<MissionRow> list(std::optional<MissionState> state, int limit,
                                std::int64_t before_id = 0);
-  // Events with seq > 'after_seq', oldest first, of 'mission' when set, at most 'limit'.
+  // Events with seq > 'after_seq', oldest first, of 'mission' when set (else of every mission
+  // and exploration), at most 'limit'.
   std::vector<MissionEventRow> events_after(std::int64_t after_seq,
                                             std::optional<std::int64_t> mission, int limit);
   // The JSON text of the 'probability_map' member of the newest event of 'mission' that has

@@ -33,6 +33,6 @@ Database open_writer(const std::filesystem::path& path, const GraphStoreOptions&
 }
 
 StoreFile::StoreFile(const std::filesystem::path& path, const GraphStoreOptions& options)
-    : db_(open_writer(path, options)), graphs_(db_), missions_(db_) {}
+    : db_(open_writer(path, options)), graphs_(db_), missions_(db_), explorations_(db_) {}
 
 }  // namespace vlpg

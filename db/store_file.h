@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "db/database.h"
+#include "db/exploration_store.h"
 #include "db/graph_store.h"
 #include "db/mission_store.h"
 
@@ -15,8 +16,8 @@ Database open_writer(const std::filesystem::path& path, const GraphStoreOptions&
 
 // The SQLite file of a home, opened once: the owner of its single write connection (every
 // write and checkpoint goes through it: SQLite 3.40.1's WAL-reset caveat, docs/architecture.md
-// "Storage"), which hands out the stores over it, the graphs and maps and the missions. Not
-// thread-safe: the caller serializes every use of the file.
+// "Storage"), which hands out the stores over it, the graphs and maps, the missions and the
+// explorations. Not thread-safe: the caller serializes every use of the file.
 class StoreFile {
  public:
   explicit StoreFile(const std::filesystem::path& path, const GraphStoreOptions& options = {});
@@ -26,6 +27,7 @@ class StoreFile {
   const std::filesystem::path& path() const { return db_.path(); }
   GraphStore& graphs() { return graphs_; }
   MissionStore& missions() { return missions_; }
+  ExplorationStore& explorations() { return explorations_; }
   // wal_checkpoint(TRUNCATE) on the writer; false when a reader kept it from completing.
   bool checkpoint() { return db_.checkpoint(); }
 
@@ -33,6 +35,7 @@ class StoreFile {
   Database db_;
   GraphStore graphs_;
   MissionStore missions_;
+  ExplorationStore explorations_;
 };
 
 }  // namespace vlpg
