@@ -104,8 +104,11 @@ bool ExplorationController::navigate(const UnicycleState& state) {
 }
 
 bool ExplorationController::offer_node() {
-  const bool wants_node = static_cast<bool>(callbacks_.on_node);
-  if (!wants_node && !callbacks_.stop_on_frame && !options_.coverage.enabled) return false;
+  const bool hands_frame = !embed_ && callbacks_.on_frame;
+  const bool wants_node = !hands_frame && callbacks_.on_node;
+  if (!wants_node && !hands_frame && !callbacks_.stop_on_frame && !options_.coverage.enabled) {
+    return false;
+  }
   const std::optional<CameraFrame> frame = robot_.latest_frame();
   if (!frame || (last_frame_ && *last_frame_ == frame->sequence)) return false;
   last_frame_ = frame->sequence;
@@ -113,7 +116,10 @@ bool ExplorationController::offer_node() {
     coverage_.mark(robot_.occupancy(), robot_.occupancy_version(), frame->camera_pose,
                    robot_.now_s());
   }
-  if (wants_node) {
+  if (hands_frame) {
+    ++result_.nodes_offered;
+    callbacks_.on_frame(*frame);
+  } else if (wants_node) {
     const std::optional<std::vector<float>> embedding = embed_ ? embed_(*frame) : std::nullopt;
     if (embedding) {
       ++result_.nodes_offered;

@@ -27,7 +27,8 @@ namespace vlpg {
 // map of the free cells the camera has seen (CameraCoverage), and viewpoints facing the unseen
 // patches, until none is left; what stays unseen is given up with a reason. Every node period the
 // robot's latest frame is embedded by 'embed' and offered to callbacks.on_node at the frame's
-// camera pose (eq. 2's novelty test is the caller's). Driven by tick() once per control period
+// camera pose (eq. 2's novelty test is the caller's), or, with no 'embed', handed as it is to
+// callbacks.on_frame. Driven by tick() once per control period
 // from one thread; the caller advances the robot between ticks.
 class ExplorationController {
  public:
@@ -46,6 +47,11 @@ class ExplorationController {
   const ExplorationResult& result() const { return result_; }
   const std::vector<Frontier>& frontiers() const { return frontiers_; }
   const GoalNavigator& navigator() const { return navigator_; }
+  // The goal driven to (a frontier's or a coverage viewpoint), and the path planned to it.
+  const std::optional<Pose2>& goal() const { return goal_; }
+  const std::vector<Pose2>& path() const {
+    return target_ ? coverage_navigator_.path() : navigator_.path();
+  }
 
  private:
   bool offer_node();

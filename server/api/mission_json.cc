@@ -65,11 +65,16 @@ nlohmann::json mission_json(const MissionRow& row) {
 nlohmann::json event_row_json(const MissionEventRow& row) {
   nlohmann::json payload = nlohmann::json::parse(row.payload, nullptr, false);
   if (payload.is_discarded()) payload = nlohmann::json::object();
-  return {{"seq", row.seq},
-          {"mission_id", row.mission_id},
-          {"stamp", row.stamp_s},
-          {"type", row.type},
-          {"payload", std::move(payload)}};
+  nlohmann::json j = {{"seq", row.seq},
+                      {"mission_id", row.mission_id},
+                      {"stamp", row.stamp_s},
+                      {"type", row.type},
+                      {"payload", std::move(payload)}};
+  if (row.exploration_id) {  // An exploration's event: no mission.
+    j["mission_id"] = nullptr;
+    j["exploration_id"] = *row.exploration_id;
+  }
+  return j;
 }
 
 }  // namespace vlpg::server

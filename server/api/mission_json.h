@@ -25,7 +25,8 @@ nlohmann::json event_payload(const MissionEvent& event);
 std::string mission_frame_path(std::int64_t id);
 // A stored mission: its row with 'result' parsed.
 nlohmann::json mission_json(const MissionRow& row);
-// A stored event: {"seq","mission_id","stamp","type","payload"}.
+// A stored event: {"seq","mission_id","stamp","type","payload"}; an exploration's has
+// "mission_id": null and "exploration_id".
 nlohmann::json event_row_json(const MissionEventRow& row);
 
 }  // namespace vlpg::server

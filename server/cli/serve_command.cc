@@ -8,6 +8,7 @@
 #include "core/map/map_io.h"
 #include "core/perception/clip/clip_encoder.h"
 #include "db/database.h"
+#include "server/api/exploration_routes.h"
 #include "server/api/mission_routes.h"
 #include "server/api/robot_routes.h"
 #include "server/api/serve_context.h"
@@ -67,17 +68,29 @@ MissionService::Hooks mission_hooks(GraphService& graph, ViewSink& views) {
   hooks.with_store = [&graph](const std::function<void(MissionStore&)>& work) {
     graph.with_mission_store(work);
   };
+  hooks.with_exploration_store = [&graph](const std::function<void(ExplorationStore&)>& work) {
+    graph.with_exploration_store(work);
+  };
   hooks.site = graph.site();
   return hooks;
 }
 
-MissionServiceOptions mission_options(const ServeOptions& options, const GraphService& graph) {
+// 'first_start': the graph is empty and serve explores it first; the in-process simulated robot
+// then maps with its range sensor (its own map starts unknown, so it has frontiers), as a real
+// robot without a map would. Otherwise it navigates in the world's map.
+MissionServiceOptions mission_options(const ServeOptions& options, const GraphService& graph,
+                                      bool first_start) {
   MissionServiceOptions m;
+  m.robot.slam = first_start;
+  // Its frames are painted for the encoder and detector that read pixels (CLIP) only; the
+  // streamed frames and the one a mission ends on are rendered apart.
+  m.robot.frame_pixels = graph.embeds_images();
   m.sim_rate = options.sim_rate;
   m.queue_limit = static_cast<std::size_t>(options.mission_queue_limit);
   m.mission.next_cluster_fallback = options.next_cluster_fallback;
   m.mission.query = graph.query_options();  // As POST /api/v1/viewpoints queries.
   m.start = resolve_start(graph.world().map, std::nullopt, m.robot.limits.radius_m);
+  m.exploration.max_robot_time_s = options.explore_max_sim_time_s;
   return m;
 }
 
@@ -127,13 +140,13 @@ class ClogToLog {
   std::streambuf* previous_;
 };
 
-// The graph of 'options', explored first on a first start; null (logged) when the world, the
+// The graph of 'options' (empty on a first start); null (logged) when the world, the
 // weights or the store's encoder make it unusable (exit code 2).
 std::unique_ptr<GraphService> open_graph(const ServeOptions& options,
                                          const std::shared_ptr<http::StreamHub>& hub,
-                                         http::JsonLog& log, StartupServer& startup) {
+                                         http::JsonLog& log) {
   try {
-    return GraphService::open(options, hub, log, [&startup] { startup.set_status("exploring"); });
+    return GraphService::open(options, hub, log);
   } catch (const WorldFileError& e) {
     log.error("cannot load the world", {{"error", e.what()}});
   } catch (const MapIoError& e) {
@@ -168,15 +181,15 @@ int serve(const ServeOptions& options, http::JsonLog& log) {
                         {"auth", options.token.empty() ? "none" : "bearer"},
                         {"robot", options.robot},
                         {"perception", options.perception}});
-  // Bind first: a busy port fails now, not after a first-start exploration; meanwhile
-  // /healthz answers 503 "exploring". The service's server takes the port over below.
+  // Bind first: a busy port fails now, not after loading the graph (CLIP weights take seconds);
+  // meanwhile /healthz answers 503 "starting". The service's server takes the port over below.
   http::HttpServerOptions http_options = server_options(options);
   StartupServer startup(http_options);
   http_options.port = startup.port();
   log.info("bound; opening the graph before serving", {{"port", startup.port()}});
   auto hub =
       std::make_shared<http::StreamHub>(http::StreamHubOptions{options.ws_event_queue_limit});
-  const std::unique_ptr<GraphService> graph = open_graph(options, hub, log, startup);
+  const std::unique_ptr<GraphService> graph = open_graph(options, hub, log);
   if (!graph) return 2;
   if (startup.stop()) {  // SIGINT or SIGTERM while the graph was being built.
     log.info("stopped", {{"checkpointed", graph->checkpoint()}, {"nodes", graph->size()}});
@@ -202,7 +215,8 @@ int serve(const ServeOptions& options, http::JsonLog& log) {
   const robot::ros2::Ros2Options ros2 = ros2_options(options);
   std::unique_ptr<robot::ros2::Ros2Link> ros2_link;
   if (options.robot == "ros2") ros2_link = std::make_unique<robot::ros2::Ros2Link>(ros2, log);
-  const MissionServiceOptions mission = mission_options(options, *graph);
+  const bool first_start = options.explore_on_empty && graph->size() == 0;
+  const MissionServiceOptions mission = mission_options(options, *graph, first_start);
   // Every robot's frames, with every encoder, grow the graph while it works.
   GraphViewSink views(*graph, graph->frame_embedding(kViewEncoderSeed), log);
   // The world is the simulator's, and the truth of a simulated remote robot that reports its
@@ -211,11 +225,20 @@ int serve(const ServeOptions& options, http::JsonLog& log) {
                           mission_hooks(*graph, views), hub, log, mission,
                           std::make_unique<WorldGroundTruth>(graph->world(), mission.robot.camera));
   register_mission_routes(router, missions);
+  register_exploration_routes(router, missions);
   register_robot_routes(router, missions, link.get(), ros2_link.get());
   register_mission_metrics(metrics, missions);
   context.shutdown_hooks.push_back([&missions](std::string_view reason) {
     missions.shutdown("service shutting down (" + std::string(reason) + ")");
   });
+  if (first_start) {
+    // Served meanwhile: the dashboard shows it live and missions queue behind it. A remote
+    // robot's waits queued until the robot connects.
+    const ExplorationTicket first =
+        missions.explore({options.explore_max_sim_time_s, std::nullopt}, true);
+    log.info("graph is empty; exploring with the robot to build it",
+             {{"exploration_id", first.row.id}, {"robot", options.robot}});
+  }
 
   http::HttpServer server(http_options, router, metrics, hub, log);
   foxglove::add_foxglove_endpoint(server, foxglove, options);

@@ -98,6 +98,8 @@ void FoxgloveBridge::on_publish(http::StreamTopic topic, std::optional<std::uint
       case StreamTopic::kGraph:
         inbox_.graph_changed = true;
         break;
+      case StreamTopic::kExploration:  // Not a Foxglove channel (yet): its events are.
+        break;
     }
   }
   wake_.notify_one();

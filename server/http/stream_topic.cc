@@ -14,6 +14,8 @@ const char* to_string(StreamTopic topic) {
       return "events";
     case StreamTopic::kGraph:
       return "graph";
+    case StreamTopic::kExploration:
+      return "exploration";
   }
   return "?";
 }
@@ -27,7 +29,8 @@ std::optional<StreamTopic> parse_stream_topic(std::string_view name) {
 }
 
 bool is_latest_only(StreamTopic topic) {
-  return topic == StreamTopic::kPose || topic == StreamTopic::kMap || topic == StreamTopic::kFrame;
+  return topic == StreamTopic::kPose || topic == StreamTopic::kMap ||
+         topic == StreamTopic::kFrame || topic == StreamTopic::kExploration;
 }
 
 }  // namespace vlpg::server::http

@@ -14,10 +14,12 @@ enum class StreamTopic {
   kPose,    // Latest-only: robot pose.
   kMap,     // Latest-only: occupancy / probability maps.
   kFrame,   // Latest-only: camera frames with the detection box.
-  kEvents,  // Sequenced: mission events (seq from the mission store).
+  kEvents,  // Sequenced: mission and exploration events (seq from the store).
   kGraph,   // Sequenced: graph changes (seq = the graph's revision).
+  // Latest-only: the running exploration's progress, frontiers, goal and path.
+  kExploration,
 };
-inline constexpr std::size_t kStreamTopicCount = 5;
+inline constexpr std::size_t kStreamTopicCount = 6;
 
 const char* to_string(StreamTopic topic);
 std::optional<StreamTopic> parse_stream_topic(std::string_view name);

@@ -10,9 +10,7 @@
 #include "core/perception/query_prompt.h"
 #include "core/sim/sim_frame_embedding.h"
 #include "server/api/pose_json.h"
-#include "server/cli/explore_command.h"
 #include "server/cli/perception_options.h"
-#include "server/http/log_line_buffer.h"
 #include "server/world/world_json.h"
 
 namespace vlpg::server {
@@ -80,8 +78,7 @@ GraphService::GraphService(const ServeOptions& options, std::shared_ptr<http::St
 
 std::unique_ptr<GraphService> GraphService::open(const ServeOptions& options,
                                                  std::shared_ptr<http::StreamHub> hub,
-                                                 http::JsonLog& log,
-                                                 const std::function<void()>& on_explore) {
+                                                 http::JsonLog& log) {
   std::unique_ptr<GraphService> s(new GraphService(options, std::move(hub)));
   const auto open_store = [&] {
     GraphStoreOptions store_options;
@@ -95,22 +92,8 @@ std::unique_ptr<GraphService> GraphService::open(const ServeOptions& options,
   };
   open_store();
   s->refuse_other_encoders_graph();
-  // Exploring the simulated world gives the simulated encoder's embeddings only.
-  if (s->store().node_count(s->graph_id_) == 0 && options.explore_on_empty && !s->embeds_images_) {
-    log.info("graph is empty; exploring the world to build it",
-             {{"world", options.world.string()}, {"db", options.db.string()}});
-    if (on_explore) on_explore();
-    http::LogLineBuffer progress_lines(log, "exploring");
-    std::ostream progress(&progress_lines);
-    s->file_.reset();  // The explorer opens the file's single writer itself.
-    ExploreCommandOptions explore;
-    explore.novelty_eps = options.novelty_eps;
-    explore.exploration.max_robot_time_s = options.explore_max_sim_time_s;
-    const ExploreReport report = explore_into_store(options.world, options.db, explore, progress);
-    log.info("exploration done", {{"nodes", report.graph_nodes},
-                                  {"explored_m2", report.exploration.explored_m2},
-                                  {"wall_s", report.exploration.wall_s}});
-    open_store();
+  if (s->store().node_count(s->graph_id_) == 0) {
+    log.info("graph is empty", {{"world", options.world.string()}, {"db", options.db.string()}});
   }
   std::optional<OccupancyGrid> stored_map = s->store().load_map(s->site_, kMapName);
   if (!stored_map) {
@@ -342,6 +325,11 @@ bool GraphService::checkpoint() {
 void GraphService::with_mission_store(const std::function<void(MissionStore&)>& work) {
   const std::lock_guard write(store_mutex_);
   work(file_->missions());
+}
+
+void GraphService::with_exploration_store(const std::function<void(ExplorationStore&)>& work) {
+  const std::lock_guard write(store_mutex_);
+  work(file_->explorations());
 }
 
 }  // namespace vlpg::server

@@ -22,6 +22,7 @@
 #include "core/perception/frame_embedding.h"
 #include "core/sim/sim_encoder.h"
 #include "core/sim/world.h"
+#include "db/exploration_store.h"
 #include "db/graph_store.h"
 #include "db/mission_store.h"
 #include "db/store_file.h"
@@ -61,13 +62,11 @@ class EncoderMismatch : public std::runtime_error {
 // published on the stream's "graph" topic (seq = revision). Thread-safe.
 class GraphService {
  public:
-  // Opens the world, the encoder and the store of 'options'; explores the world into the
-  // store first when its graph is empty and options.explore_on_empty (progress to 'log' as
-  // JSON lines), calling 'on_explore' before it does. Throws on an unusable world or store.
+  // Opens the world, the encoder and the store of 'options' (an empty graph is logged to
+  // 'log': serve then explores with its robot). Throws on an unusable world or store.
   static std::unique_ptr<GraphService> open(const ServeOptions& options,
                                             std::shared_ptr<http::StreamHub> hub,
-                                            http::JsonLog& log,
-                                            const std::function<void()>& on_explore = {});
+                                            http::JsonLog& log);
 
   GraphSummary summary() const;
   std::size_t size() const { return size_.load(std::memory_order_relaxed); }
@@ -124,6 +123,8 @@ class GraphService {
   // graph write (the file has one write connection: docs/architecture.md, "Storage"). 'work' must
   // not call back into this object.
   void with_mission_store(const std::function<void(MissionStore&)>& work);
+  // As with_mission_store(), with the file's exploration store.
+  void with_exploration_store(const std::function<void(ExplorationStore&)>& work);
   SiteId site() const { return site_; }
   // The world the graph was built in (the simulated robot's).
   const World& world() const { return world_; }

@@ -7,6 +7,7 @@
 
 #include "core/options/option_checks.h"
 #include "core/perception/keyphrase.h"
+#include "server/api/exploration_json.h"
 #include "server/api/mission_json.h"
 #include "server/http/base64.h"
 
@@ -31,14 +32,22 @@ MissionService::MissionService(std::unique_ptr<robot::RobotDriver> driver, Hooks
       driver_(std::move(driver)),
       truth_(std::move(truth)),
       recorder_(hooks_.with_store, hub_),
+      exploration_recorder_(hooks_.with_exploration_store, hub_),
       frames_(hub_, options_.frame_period_s, options_.jpeg_quality) {
   int aborted = 0;
+  int explorations = 0;
+  const std::string restarted = nlohmann::json{{"reason", "service restarted"}}.dump();
   recorder_.read([&](MissionStore& store) {  // Before any client: nothing to stream.
-    aborted = store.abort_unfinished("service restarted", 0.0,
-                                     nlohmann::json{{"reason", "service restarted"}}.dump());
+    aborted = store.abort_unfinished("service restarted", 0.0, restarted);
+  });
+  exploration_recorder_.read([&](ExplorationStore& store) {
+    explorations = store.abort_unfinished("service restarted", 0.0, restarted);
   });
   if (aborted > 0)
     log_.warn("missions left unfinished by the last run aborted", {{"count", aborted}});
+  if (explorations > 0) {
+    log_.warn("explorations left unfinished by the last run aborted", {{"count", explorations}});
+  }
   worker_ = std::thread([this] { run(); });
 }
 
@@ -59,18 +68,96 @@ MissionTicket MissionService::submit(const std::string& text) {
   payload["text"] = text;
   payload["object"] = object;
   const std::int64_t id = recorder_.accept(hooks_.site, text, object, stamp, std::move(payload));
-  queue_.emplace_back(id, object);
+  queue_.push_back({id, object, std::nullopt});
   wake_.notify_all();
   MissionTicket ticket;
-  ticket.queue_position = queue_.size() - 1 + (running_ ? 1 : 0);
+  ticket.queue_position = queue_.size() - 1 + (running_ || running_exploration_ ? 1 : 0);
   ticket.row = *get(id);
   return ticket;
+}
+
+ExplorationTicket MissionService::explore(const ExplorationBounds& bounds, bool wait_for_robot) {
+  if (!wait_for_robot) {
+    if (const auto reason = driver_->unavailable_reason()) throw RobotUnavailable(*reason);
+  }
+  const std::lock_guard<std::mutex> lock(mutex_);
+  if (stopping_) throw QueueFull("the service is shutting down");
+  if (queue_.size() >= options_.queue_limit) {
+    throw QueueFull(std::to_string(queue_.size()) + " activities are already queued (limit " +
+                    std::to_string(options_.queue_limit) + ")");
+  }
+  const double stamp = sim_now_s_.load();
+  nlohmann::json payload = service_event(MissionState::kAccepted, stamp, "exploration accepted");
+  payload["bounds"] = bounds_json(bounds);
+  const std::int64_t id =
+      exploration_recorder_.accept(hooks_.site, bounds_json(bounds), stamp, std::move(payload));
+  queue_.push_back({id, "", bounds});
+  wake_.notify_all();
+  ExplorationTicket ticket;
+  ticket.queue_position = queue_.size() - 1 + (running_ || running_exploration_ ? 1 : 0);
+  ticket.row = *get_exploration(id);
+  return ticket;
+}
+
+std::optional<ExplorationRow> MissionService::cancel_exploration(std::int64_t id) {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  for (auto it = queue_.begin(); it != queue_.end(); ++it) {
+    if (it->id != id || !it->exploration) continue;
+    queue_.erase(it);
+    const std::string reason = "canceled before it started";
+    nlohmann::json payload = service_event(MissionState::kCanceled, sim_now_s_.load(), reason);
+    exploration_recorder_.record(id, to_string(MissionState::kCanceled), sim_now_s_.load(),
+                                 std::move(payload),
+                                 MissionTransition{MissionState::kCanceled, reason, ""});
+    return get_exploration(id);
+  }
+  if (running_exploration_ == id && !cancel_running_) {
+    cancel_running_ = true;
+    const double stamp = sim_now_s_.load();
+    exploration_recorder_.record(id, to_string(MissionState::kCanceling), stamp,
+                                 service_event(MissionState::kCanceling, stamp,
+                                               "canceling: the robot stops at the next cycle"),
+                                 MissionTransition{MissionState::kCanceling, "", ""});
+  }
+  return get_exploration(id);
+}
+
+std::optional<ExplorationRow> MissionService::get_exploration(std::int64_t id) {
+  std::optional<ExplorationRow> row;
+  exploration_recorder_.read([&](ExplorationStore& store) { row = store.get(id); });
+  return row;
+}
+
+std::vector<ExplorationRow> MissionService::list_explorations(std::optional<MissionState> state,
+                                                              int limit, std::int64_t before) {
+  std::vector<ExplorationRow> rows;
+  exploration_recorder_.read(
+      [&](ExplorationStore& store) { rows = store.list(state, limit, before); });
+  return rows;
+}
+
+std::map<MissionState, int> MissionService::exploration_counts() {
+  std::map<MissionState, int> counts;
+  for (const MissionState state : kMissionStates) counts[state] = 0;
+  exploration_recorder_.read([&](ExplorationStore& store) {
+    for (const auto& [state, n] : store.count_by_state()) counts[state] = n;
+  });
+  return counts;
+}
+
+bool MissionService::exploring() const {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  if (running_exploration_) return true;
+  for (const Activity& a : queue_) {
+    if (a.exploration) return true;
+  }
+  return false;
 }
 
 std::optional<MissionRow> MissionService::cancel(std::int64_t id) {
   const std::lock_guard<std::mutex> lock(mutex_);
   for (auto it = queue_.begin(); it != queue_.end(); ++it) {
-    if (it->first != id) continue;
+    if (it->id != id || it->exploration) continue;
     queue_.erase(it);
     const std::string reason = "canceled before it started";
     nlohmann::json payload = service_event(MissionState::kCanceled, sim_now_s_.load(), reason);
@@ -149,9 +236,15 @@ void MissionService::shutdown(const std::string& reason) {
   driver_->interrupt();
   if (worker_.joinable()) worker_.join();
   const std::lock_guard<std::mutex> lock(mutex_);
-  for (const auto& [id, object] : queue_) {
-    recorder_.record(id, MissionEventKind::kAborted, sim_now_s_.load(), {{"reason", reason}},
-                     MissionTransition{MissionState::kAborted, reason, ""});
+  for (const Activity& a : queue_) {
+    const MissionTransition aborted{MissionState::kAborted, reason, ""};
+    if (a.exploration) {
+      exploration_recorder_.record(a.id, to_string(MissionState::kAborted), sim_now_s_.load(),
+                                   {{"reason", reason}}, aborted);
+    } else {
+      recorder_.record(a.id, MissionEventKind::kAborted, sim_now_s_.load(), {{"reason", reason}},
+                       aborted);
+    }
   }
   queue_.clear();
 }
@@ -163,15 +256,16 @@ void MissionService::run() {
       if (stopping_) break;
       // A queued mission waits while no robot can take it (e.g. one reconnected and has sent
       // no odometry yet) instead of starting only to be aborted.
-      if (!active_ && !queue_.empty() && !driver_->unavailable_reason()) {
-        const auto [id, object] = queue_.front();
+      if (!active_ && !exploring_ && !queue_.empty() && !driver_->unavailable_reason()) {
+        const Activity next = queue_.front();
         queue_.pop_front();
-        running_ = id;
+        (next.exploration ? running_exploration_ : running_) = next.id;
         cancel_running_ = false;
         lock.unlock();
-        start_next(id, object);
+        start_next(next);
       }
     }
+    step_exploration();
     step_active();
     {
       const std::lock_guard<std::mutex> lock(mutex_);
@@ -181,9 +275,55 @@ void MissionService::run() {
   }
   if (active_) active_->controller().abort(stop_reason_);  // Recorded as aborted.
   active_.reset();
+  if (exploring_) exploring_->abort(stop_reason_);  // The nodes it added stay.
+  exploring_.reset();
 }
 
-void MissionService::start_next(std::int64_t id, const std::string& object) {
+void MissionService::start_next(const Activity& activity) {
+  if (!activity.exploration) {
+    start_mission(activity.id, activity.object);
+    return;
+  }
+  const ExplorationRunContext context{&exploration_recorder_, driver_.get(), hooks_.views,
+                                      hub_.get()};
+  exploring_ = std::make_unique<ExplorationRun>(activity.id, *activity.exploration,
+                                                options_.exploration, context);
+  log_.info("exploration started", {{"exploration_id", activity.id}});
+}
+
+// Explorations tick here, missions in step_active(), which also ends the cycle for both.
+void MissionService::step_exploration() {
+  if (!exploring_) return;
+  bool cancel = false;
+  {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    cancel = cancel_running_;
+  }
+  const auto unavailable = driver_->unavailable_reason();
+  if (cancel) {
+    exploring_->cancel("canceled by request");
+  } else if (unavailable || driver_->session() != exploring_->session()) {
+    exploring_->abort("robot link lost: " + unavailable.value_or("the robot reconnected"));
+  } else if (fresh_) {
+    if (driver_->session() != views_session_ && hooks_.views) {
+      views_session_ = driver_->session();
+      hooks_.views->break_chain();
+    }
+    exploring_->tick();
+  }
+  if (!exploring_->done()) return;
+  const std::optional<ExplorationRow> row = get_exploration(exploring_->id());
+  log_.info("exploration ended",
+            {{"exploration_id", exploring_->id()},
+             {"state", row ? std::string(to_string(row->state)) : std::string("?")},
+             {"reason", row ? row->reason : ""}});
+  exploring_.reset();
+  const std::lock_guard<std::mutex> lock(mutex_);
+  running_exploration_.reset();
+  cancel_running_ = false;
+}
+
+void MissionService::start_mission(std::int64_t id, const std::string& object) {
   const MissionRunContext context{&recorder_, driver_.get(), truth_.get(),
                                   options_.robot.camera.image_width, options_.jpeg_quality};
   active_ = std::make_unique<MissionRun>(id, object, options_.mission, context);
@@ -213,7 +353,7 @@ void MissionService::step_active() {
   }
   end_if_done();
   Robot& robot = driver_->robot();
-  if (!active_) robot.stop();
+  if (!active_ && !exploring_) robot.stop();
   sim_now_s_.store(robot.now_s());
   if (!fresh_) return;
   publish_pose();
@@ -261,6 +401,10 @@ void MissionService::publish_pose() {
   data["mission_id"] = active_ ? nlohmann::json(active_->id()) : nlohmann::json();
   if (active_ && active_->controller().goal()) {
     data["goal"] = pose_json(*active_->controller().goal());
+  }
+  if (exploring_) {
+    data["exploration_id"] = exploring_->id();
+    if (exploring_->goal()) data["goal"] = pose_json(*exploring_->goal());
   }
   hub_->publish(http::StreamTopic::kPose, data);
 }

@@ -22,6 +22,9 @@
 #include "server/http/json_log.h"
 #include "server/http/stream_hub.h"
 #include "server/robot/robot_driver.h"
+#include "server/service/exploration_bounds.h"
+#include "server/service/exploration_recorder.h"
+#include "server/service/exploration_run.h"
 #include "server/service/frame_publisher.h"
 #include "server/service/ground_truth_scorer.h"
 #include "server/service/mission_event_recorder.h"
@@ -37,8 +40,15 @@ struct MissionTicket {
   std::size_t queue_position = 0;  // 0: next to run (or running).
 };
 
-// Missions over one robot (a RobotDriver: the in-process simulated one or a remote one over the
-// robot link): one at a time, the rest queued (up to queue_limit), run by a worker thread once
+// An exploration accepted for the queue.
+struct ExplorationTicket {
+  ExplorationRow row;
+  std::size_t queue_position = 0;  // Activities ahead of it, the running one included.
+};
+
+// The robot's activities, missions and explorations, over one robot (a RobotDriver: the
+// in-process simulated one or a remote one over the robot link): one at a time in one FIFO
+// queue (up to queue_limit waiting), run by a worker thread once
 // per control cycle (the simulator's, paced to sim_rate x real time, or the remote robot's
 // odometry). It streams pose (every cycle, 10 Hz at the default period) and, through the
 // FramePublisher, frames; every mission event goes through the MissionEventRecorder. A remote
@@ -57,10 +67,12 @@ class MissionService {
     ViewSink* views = nullptr;
     // Runs 'work' with the file's MissionStore, serialized with every other write of the file.
     MissionEventRecorder::WithStore with_store;
+    ExplorationRecorder::WithStore with_exploration_store;  // As with_store, for explorations.
     SiteId site;
   };
 
-  // Aborts missions a previous run left unfinished ("service restarted"), then starts the
+  // Aborts missions and explorations a previous run left unfinished ("service restarted"),
+  // then starts the
   // worker on 'driver'. 'truth' scores end poses where the truth is known (null: nowhere).
   // Throws std::invalid_argument for bad options.
   MissionService(std::unique_ptr<robot::RobotDriver> driver, Hooks hooks,
@@ -89,6 +101,18 @@ class MissionService {
   // Missions per state in the store, every state listed (for /metrics), and the queue length.
   std::map<MissionState, int> state_counts();
   std::size_t queued() const;
+
+  // Queues an exploration with 'bounds'; throws QueueFull, and RobotUnavailable unless
+  // 'wait_for_robot' (the first start's waits queued until a robot can take it).
+  ExplorationTicket explore(const ExplorationBounds& bounds, bool wait_for_robot = false);
+  // As cancel() and get() for missions.
+  std::optional<ExplorationRow> cancel_exploration(std::int64_t id);
+  std::optional<ExplorationRow> get_exploration(std::int64_t id);
+  std::vector<ExplorationRow> list_explorations(std::optional<MissionState> state, int limit,
+                                                std::int64_t before);
+  std::map<MissionState, int> exploration_counts();
+  // Whether an exploration is queued or running (what /healthz reports).
+  bool exploring() const;
   // Stops the worker; the active and queued missions are aborted with 'reason'. Idempotent.
   void shutdown(const std::string& reason);
 
@@ -103,8 +127,17 @@ class MissionService {
   const char* robot_mode() const { return driver_->mode(); }
 
  private:
+  // One queued activity: a mission (its object) or an exploration (its bounds).
+  struct Activity {
+    std::int64_t id = 0;
+    std::string object;
+    std::optional<ExplorationBounds> exploration;
+  };
+
   void run();
-  void start_next(std::int64_t id, const std::string& object);
+  void start_next(const Activity& activity);
+  void start_mission(std::int64_t id, const std::string& object);
+  void step_exploration();
   void step_active();
   void end_if_done();
   void publish_pose();
@@ -117,18 +150,21 @@ class MissionService {
   std::unique_ptr<robot::RobotDriver> driver_;  // Worker thread only, but for interrupt().
   std::unique_ptr<const GroundTruthScorer> truth_;
   MissionEventRecorder recorder_;
+  ExplorationRecorder exploration_recorder_;
   FramePublisher frames_;  // Worker thread only.
 
   mutable std::mutex mutex_;  // Guards everything below.
   std::condition_variable wake_;
-  std::deque<std::pair<std::int64_t, std::string>> queue_;  // (id, object).
-  std::optional<std::int64_t> running_;
+  std::deque<Activity> queue_;
+  std::optional<std::int64_t> running_;              // The running mission.
+  std::optional<std::int64_t> running_exploration_;  // Or the running exploration.
   bool cancel_running_ = false;
   bool stopping_ = false;
   std::string stop_reason_;
 
-  std::atomic<double> sim_now_s_{0.0};  // The robot's clock, for other threads.
-  std::unique_ptr<MissionRun> active_;  // Worker thread only.
+  std::atomic<double> sim_now_s_{0.0};         // The robot's clock, for other threads.
+  std::unique_ptr<MissionRun> active_;         // Worker thread only.
+  std::unique_ptr<ExplorationRun> exploring_;  // Worker thread only; never with active_.
   double next_node_s_ = 0.0;
   std::uint64_t views_session_ = 0;  // The robot connection the views' odometry chain is of.
   bool fresh_ = true;                // The last cycle brought a new robot state.

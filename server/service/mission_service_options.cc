@@ -21,6 +21,7 @@ void MissionServiceOptions::validate() const {
   if (jpeg_quality < 1 || jpeg_quality > 100) fail("jpeg_quality", jpeg_quality, "in 1..100");
   if (!start.is_finite()) fail("start", start.x, "finite");
   mission.validate();
+  exploration.validate();
   robot.validate();
 }
 

@@ -4,6 +4,7 @@
 #include <cstddef>
 
 #include "core/geometry/pose2.h"
+#include "core/nav/exploration_options.h"
 #include "core/nav/mission_options.h"
 #include "core/sim/simulated_robot.h"
 
@@ -20,6 +21,9 @@ struct MissionServiceOptions {
   // ones each mission's VLPG query runs with.
   MissionOptions mission;
   SimulatedRobotOptions robot;  // The simulated robot, camera and detector.
+  // Explorations (POST /api/v1/explorations, the first start's); its max_robot_time_s is the
+  // cap of one that asks for none.
+  ExplorationOptions exploration;
 
   // Throws std::invalid_argument naming the first field out of range.
   void validate() const;

@@ -77,20 +77,29 @@ TEST(DurabilityTest, EveryAcknowledgedInsertSurvivesKillNine) {
 TEST(DurabilityTest, FirstStartOnAnEmptyDatabaseExploresThenLaterStartsReuseIt) {
   TempDir dir;
   const std::filesystem::path db = dir.path() / "fresh.sqlite";
+  const std::vector<std::string> args = {"--explore-max-sim-time-s", "60", "--sim-rate", "30"};
   int explored_nodes = 0;
   {
-    // A short exploration (60 s of robot time) keeps the test quick.
-    ServerProcess server({db, {}, {"--explore-max-sim-time-s", "60"}, {}},
-                         std::chrono::seconds(60));
-    EXPECT_EQ(server.log_lines("graph is empty; exploring the world to build it").size(), 1u);
-    ASSERT_EQ(server.log_lines("exploration done").size(), 1u) << server.log_text();
+    // A short exploration (60 s of robot time, 30x real time) keeps the test quick; the
+    // service serves while it runs, as an exploration of the robot.
+    ServerProcess server({db, {}, args, {}});
+    EXPECT_EQ(server.log_lines("graph is empty; exploring with the robot to build it").size(), 1u);
     ApiClient client(server.port());
+    nlohmann::json row;
+    for (int i = 0; i < 600; ++i) {
+      row = client.get("/api/v1/explorations/1").json();
+      if (row["state"] == "succeeded" || row["state"] == "aborted") break;
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+    ASSERT_EQ(row["state"], "succeeded") << row.dump(2);
+    EXPECT_EQ(row["bounds"]["max_robot_time_s"], 60.0);
     explored_nodes = client.get("/api/v1/graph").json()["nodes"].get<int>();
     EXPECT_GT(explored_nodes, 50);
+    EXPECT_EQ(row["progress"]["nodes_added"], explored_nodes);
     EXPECT_EQ(server.terminate(), 0);
   }
-  ServerProcess again({db, {}, {"--explore-max-sim-time-s", "60"}, {}});
-  EXPECT_TRUE(again.log_lines("graph is empty; exploring the world to build it").empty());
+  ServerProcess again({db, {}, args, {}});
+  EXPECT_TRUE(again.log_lines("graph is empty; exploring with the robot to build it").empty());
   ApiClient client(again.port());
   EXPECT_EQ(client.get("/api/v1/graph").json()["nodes"].get<int>(), explored_nodes);
 }

@@ -121,9 +121,10 @@ TEST_F(ServeBasicsTest, ABusyPortFailsAtOnceBeforeAnyExploration) {
   EXPECT_EQ(log.find("exploring"), std::string::npos) << log;
 }
 
-// While a first start explores, /healthz answers 503 "exploring" on the bound port; every log
-// line, the explorer's progress and the store's included, is one JSON object.
-TEST_F(ServeBasicsTest, HealthzSaysExploringUntilTheGraphIsBuilt) {
+// A first start serves while its exploration runs: /healthz answers 503 "starting" on the bound
+// port until the graph is open, then ok with the exploration listed; every log line is one JSON
+// object.
+TEST_F(ServeBasicsTest, AFirstStartServesWhileItExplores) {
   ServerProcess server({dir_.path() / "fresh.sqlite", {}, {"--explore-max-sim-time-s", "300"}, {}},
                        ServerProcess::NoWait{});
   int port = 0;
@@ -134,17 +135,17 @@ TEST_F(ServeBasicsTest, HealthzSaysExploringUntilTheGraphIsBuilt) {
   }
   ASSERT_GT(port, 0) << server.log_text();
   ApiClient client(static_cast<unsigned short>(port));
-  const ApiResponse exploring = client.get("/healthz");
-  EXPECT_EQ(exploring.status, 503u);
-  EXPECT_TRUE(exploring.json()["status"] == "exploring" || exploring.json()["status"] == "starting")
-      << exploring.body;
+  const ApiResponse starting = client.get("/healthz");
+  EXPECT_TRUE(starting.status == 503u || starting.status == 200u) << starting.body;
   for (int i = 0; i < 1200 && server.log_lines("listening").empty(); ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
   ASSERT_EQ(server.log_lines("listening").size(), 1u) << server.log_text();
   EXPECT_EQ(server.log_lines("listening")[0]["port"], port);
   EXPECT_EQ(client.get("/healthz").json()["status"], "ok");
-  EXPECT_FALSE(server.log_lines("exploring").empty());
+  const nlohmann::json explorations = client.get("/api/v1/explorations").json()["explorations"];
+  ASSERT_EQ(explorations.size(), 1u);
+  EXPECT_NE(explorations[0]["state"], "succeeded") << "300 s of robot time at real time";
   const auto url = server.log_lines("open the dashboard");
   ASSERT_EQ(url.size(), 1u);
   EXPECT_EQ(url[0]["url"], "http://127.0.0.1:" + std::to_string(port) + "/");
@@ -154,7 +155,9 @@ TEST_F(ServeBasicsTest, HealthzSaysExploringUntilTheGraphIsBuilt) {
     const auto j = nlohmann::json::parse(line, nullptr, false);
     EXPECT_TRUE(!j.is_discarded() && j.is_object()) << "not a JSON line: " << line;
   }
-  EXPECT_EQ(server.log_lines("library").size(), 1u) << "the store's one \"opened\" line";
+  // The store is opened once, quietly ("starting" names the SQLite version): no explorer of its
+  // own opens it a second time any more.
+  EXPECT_TRUE(server.log_lines("library").empty()) << server.log_text();
 }
 
 TEST_F(ServeBasicsTest, BadConfigurationExitsTwoNamingTheSource) {

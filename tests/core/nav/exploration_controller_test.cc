@@ -230,6 +230,30 @@ TEST(ExplorationControllerTest, StopOnFrameSeesTheRobotsFrames) {
   EXPECT_EQ(r.nodes_offered, 0);  // No on_node: nothing embedded.
 }
 
+// With no FrameEmbedding the caller embeds: every node period's new frame is handed to
+// on_frame (a service's ViewSink), on_node is never called.
+TEST(ExplorationControllerTest, WithoutAnEmbeddingFramesGoToOnFrame) {
+  const World world = two_rooms();
+  SimulatedRobot robot(world, {1.0, 3.0, 0.0}, mapping_robot());
+  ExplorationCallbacks callbacks;
+  std::vector<std::uint64_t> sequences;
+  callbacks.on_frame = [&](const CameraFrame& frame) { sequences.push_back(frame.sequence); };
+  callbacks.on_node = [](const NodeInput&) -> bool {
+    ADD_FAILURE() << "on_node called without an embedding";
+    return false;
+  };
+  ExplorationOptions options;
+  options.max_robot_time_s = 10.0;
+  ExplorationController controller(robot, {}, options, callbacks);
+  const SimulatedExplorationResult r = run_exploration(controller, robot);
+  EXPECT_EQ(r.stop, ExplorationStop::kMaxRobotTime);
+  // One frame per node period (0.1 s) of the 10 s, each new.
+  EXPECT_NEAR(static_cast<double>(sequences.size()), 100.0, 2.0);
+  for (std::size_t i = 1; i < sequences.size(); ++i) EXPECT_GT(sequences[i], sequences[i - 1]);
+  EXPECT_EQ(r.nodes_offered, static_cast<std::int64_t>(sequences.size()));
+  EXPECT_EQ(r.nodes_inserted, 0);
+}
+
 TEST(ExplorationControllerTest, RejectsBadOptions) {
   const World world = two_rooms();
   SimulatedRobot robot(world, {1.0, 3.0, 0.0}, mapping_robot());
