@@ -150,6 +150,54 @@ TEST_F(RobotLinkTest, ADisconnectAbortsTheMissionAndAReconnectResumesService) {
   EXPECT_EQ(wait_for_mission(client, next_id, "canceled", seconds(10))["state"], "canceled");
 }
 
+// An exploration on a remote robot that vanishes ends aborted with the reason; what the graph
+// held stays, and the robot's next connection takes the next activity.
+TEST_F(RobotLinkTest, ADisconnectAbortsTheExplorationWithTheReasonAndKeepsTheGraph) {
+  ServerProcess server(config());
+  ApiClient client(server.port(), kToken);
+  auto robot = start_robot(server.port(), "robot-a", 2.0);
+  ASSERT_TRUE(ready(wait_robot(client, ready))) << robot->log_text();
+  const int nodes_before = client.get("/api/v1/graph").json()["nodes"].get<int>();
+  const ApiResponse accepted = client.post("/api/v1/explorations", json{{"max_robot_time_s", 600}});
+  ASSERT_EQ(accepted.status, 202u) << accepted.body;
+  const std::string path = "/api/v1/explorations/" + accepted.json()["id"].dump();
+  json row = json::object();
+  for (int i = 0; i < 100 && row.value("state", "") != "executing"; ++i) {
+    row = client.get(path).json();
+    std::this_thread::sleep_for(milliseconds(100));
+  }
+  ASSERT_EQ(row["state"], "executing") << row.dump();
+  std::this_thread::sleep_for(milliseconds(500));
+  robot->stop(SIGKILL);
+  for (int i = 0; i < 150 && row.value("state", "") == "executing"; ++i) {
+    row = client.get(path).json();
+    std::this_thread::sleep_for(milliseconds(100));
+  }
+  ASSERT_EQ(row["state"], "aborted") << row.dump(2);
+  EXPECT_NE(row["reason"].get<std::string>().find("robot link lost"), std::string::npos)
+      << row["reason"];
+  EXPECT_EQ(row["result"]["stop"], "aborted");
+  EXPECT_GE(client.get("/api/v1/graph").json()["nodes"].get<int>(), nodes_before);
+}
+
+// A first start with a remote robot: the exploration waits queued until a robot connects.
+TEST_F(RobotLinkTest, AFirstStartsExplorationWaitsForTheRemoteRobot) {
+  ServerProcess server({dir_.path() / "empty.sqlite",
+                        {},
+                        {"--robot", "remote", "--explore-max-sim-time-s", "30"},
+                        {{"VLPG_TOKEN", kToken}}});
+  ApiClient client(server.port(), kToken);
+  std::this_thread::sleep_for(milliseconds(500));
+  json row = client.get("/api/v1/explorations/1").json();
+  ASSERT_EQ(row["state"], "accepted") << row.dump();
+  auto robot = start_robot(server.port(), "robot-a", 4.0);
+  for (int i = 0; i < 200 && row.value("state", "") == "accepted"; ++i) {
+    row = client.get("/api/v1/explorations/1").json();
+    std::this_thread::sleep_for(milliseconds(100));
+  }
+  EXPECT_NE(row["state"], "accepted") << row.dump() << robot->log_text();
+}
+
 TEST_F(RobotLinkTest, AMissionIsRefusedUntilTheConnectedRobotHasSentOdometry) {
   ServerProcess server(config());
   ApiClient client(server.port(), kToken);
