@@ -329,6 +329,29 @@ async function run() {
     await page.waitForSelector('#timeline li[data-type="succeeded"]', {timeout: 5000});
     checks.expect((await page.getAttribute('#map', 'data-heat')) === '0', 'heatmap of the other mission still drawn');
   });
+  await checks.run('Explore asks first, starts an exploration, shows its progress live; cancel ends it', async () => {
+    let asked = '';
+    page.once('dialog', (d) => {
+      asked = d.message();
+      d.accept();
+    });
+    await page.click('#explore');
+    await page.waitForSelector('#exploration:not([hidden])', {timeout: 10000});
+    checks.expect(/Explore the house/.test(asked), `confirmation asked '${asked}'`);
+    const {explorations} = await (await fetch(`${base}/api/v1/explorations?limit=1`)).json();
+    checks.expect(explorations.length === 1, `GET /api/v1/explorations lists ${explorations.length}`);
+    // Progress arrives on the stream (robot time grows) while it runs.
+    await page.waitForFunction(() => Number(document.querySelector('#exploration-progress').dataset.robotTime) > 1,
+                               null, {timeout: 30000, polling: 200});
+    const text = await page.textContent('#exploration-progress');
+    checks.expect(/nodes added .* m² explored/.test(text), `progress reads '${text}'`);
+    await page.click('#exploration-cancel');
+    await page.waitForFunction(() => document.querySelector('#exploration-state').textContent === 'canceled',
+                               null, {timeout: 15000, polling: 200});
+    const reason = await page.textContent('#exploration-reason');
+    checks.expect(/canceled/.test(reason), `end reason reads '${reason}'`);
+    await shot(page, 'exploration.png');
+  });
   await checks.run('phone-sized layout', async () => {
     await page.setViewportSize({width: 390, height: 844});
     await page.waitForTimeout(300);

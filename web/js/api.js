@@ -71,6 +71,10 @@ export const api = {
     request('GET', `/api/v1/missions/${id}/events${query({after_seq: afterSeq})}`),
   events: (afterSeq, limit) => request('GET', `/api/v1/events${query({after_seq: afterSeq, limit})}`),
   probabilityMap: (id) => request('GET', `/api/v1/missions/${id}/probability_map`),
+  createExploration: (bounds = {}) => request('POST', '/api/v1/explorations', bounds),
+  explorations: ({state, limit, before} = {}) =>
+    request('GET', `/api/v1/explorations${query({state, limit, before})}`),
+  cancelExploration: (id) => request('POST', `/api/v1/explorations/${id}/cancel`),
 };
 
 // Every live node of the graph, paging through GET /api/v1/graph/nodes.

@@ -3,6 +3,7 @@
 import {allNodes, api} from './api.js';
 import {CameraView} from './camera.js';
 import {drawHeatLegend} from './colors.js';
+import {Explorations} from './explorations.js';
 import {deg, setCamera} from './geometry.js';
 import {MapView} from './map_view.js';
 import {ACTIVE_STATES} from './mission_states.js';
@@ -65,6 +66,15 @@ const missions = new Missions({
     if (event.probability_map) showHeat({...event.probability_map, mission_id: event.mission_id});
     markPendingDetections();
   },
+});
+
+const explorations = new Explorations({
+  start: $('explore'), cancel: $('exploration-cancel'), panel: $('exploration'),
+  title: $('exploration-title'), state: $('exploration-state'), progress: $('exploration-progress'),
+  reason: $('exploration-reason'), error: $('exploration-error'),
+}, {
+  onLive: ({frontiers, path, goal}) => mapView.set({frontiers, path, goal}),
+  onEnd: () => mapView.set({frontiers: null, path: null, goal: null}),
 });
 
 // "detected" waits in the timeline until the camera panel has drawn that mission's box: the
@@ -144,6 +154,10 @@ async function resync(topic, afterSeq) {
     const {events} = await api.events(after, pageSize);
     for (const row of events) {
       stream.markSeen('events', row.seq);
+      if (row.exploration_id !== undefined) {
+        explorations.event({...row.payload, seq: row.seq, exploration_id: row.exploration_id});
+        continue;
+      }
       missions.add(eventFromRow(row));
       after = Math.max(after, row.seq);
     }
@@ -152,7 +166,7 @@ async function resync(topic, afterSeq) {
   missions.refreshList();
 }
 
-const stream = new Stream(['pose', 'map', 'frame', 'events', 'graph'], {
+const stream = new Stream(['pose', 'map', 'frame', 'events', 'graph', 'exploration'], {
   onState: (state, detail) => stale.connection(state, detail),
   onResync: (topic, afterSeq) => resync(topic, afterSeq).catch((e) => stale.connection('open', e.message)),
   onMessage(topic, data, seq) {
@@ -171,9 +185,17 @@ const stream = new Stream(['pose', 'map', 'frame', 'events', 'graph'], {
         mapView.setOccupancy(occupancyLayer(data));
       }
     } else if (topic === 'events') {
-      missions.add({...data, seq});
+      if (data.exploration_id !== undefined) explorations.event({...data, seq});
+      else missions.add({...data, seq});
     } else if (topic === 'graph') {
+      // A node appears as it is inserted; the whole graph reloads once the inserts pause.
+      if (data.op === 'insert' && data.pose) {
+        mapView.nodes.push({id: data.id, pose: data.pose, stamp: data.stamp});
+        mapView.redraw();
+      }
       resync('graph');
+    } else if (topic === 'exploration') {
+      explorations.live(data);
     }
   },
 });
@@ -191,7 +213,7 @@ async function main() {
     $('graph-summary').textContent = `map or graph unavailable: ${e.message}`;
   }
   stream.connect();
-  await missions.init();
+  await Promise.all([missions.init(), explorations.init()]);
   document.body.dataset.ready = 'true';
 }
 main();

@@ -147,6 +147,19 @@ export function drawGoal(ctx, view, goal) {
   ctx.stroke();
 }
 
+// An exploration's frontiers: an orange ring per cluster (grey when unreachable), sized by length.
+export function drawFrontiers(ctx, view, frontiers) {
+  if (!frontiers) return;
+  for (const f of frontiers) {
+    const [sx, sy] = view.worldToScreen(f.x, f.y);
+    ctx.beginPath();
+    ctx.arc(sx, sy, Math.max(4, Math.min(14, 2 + 2 * f.length_m)), 0, 2 * Math.PI);
+    ctx.strokeStyle = f.reachable ? '#e07b00' : '#9aa0a6';
+    ctx.lineWidth = 2;
+    ctx.stroke();
+  }
+}
+
 export function drawTrail(ctx, view, trail) {
   if (trail.length < 2) return;
   ctx.beginPath();

@@ -4,7 +4,7 @@
 // node for its popup.
 
 import {drawClusters, drawGoal, drawGrid, drawLabels, drawNodes, drawPath, drawRobot, drawScaleBar,
-  drawTrail} from './map_layers.js';
+  drawFrontiers, drawTrail} from './map_layers.js';
 
 const TRAIL_LENGTH = 600;  // Poses kept (60 s at 10 Hz).
 const CLICK_SLOP_PX = 5;
@@ -27,6 +27,7 @@ export class MapView {
     this.trail = [];
     this.path = null;
     this.goal = null;
+    this.frontiers = null;  // The running exploration's.
     this.labels = null;
     this.cx = 0;
     this.cy = 0;
@@ -111,6 +112,7 @@ export class MapView {
     drawGrid(ctx, this, this.heat, this.heatOpacity);
     drawClusters(ctx, this, this.clusters);
     drawNodes(ctx, this, this.nodes, this.scores);
+    drawFrontiers(ctx, this, this.frontiers);
     drawPath(ctx, this, this.path);
     drawGoal(ctx, this, this.goal);
     drawTrail(ctx, this, this.trail);
@@ -122,6 +124,7 @@ export class MapView {
       nodes: String(this.nodes.length), scored: String(this.scores.size),
       clusters: String(this.clusters.length), heat: this.heat ? '1' : '0', pose: this.pose ? '1' : '0',
       trail: String(this.trail.length), path: String(this.path ? this.path.length : 0),
+      frontiers: String(this.frontiers ? this.frontiers.length : 0),
       view: `${this.cx},${this.cy},${this.scale}`, scaleBar: String(scaleM),
       labels: String(this.labels ? this.labels.objects.length + this.labels.rooms.length : 0),
     });
