@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "server/api/activity_page.h"
 #include "server/api/exploration_json.h"
 #include "server/http/api_error.h"
 #include "server/http/json_body.h"
@@ -13,8 +14,6 @@ namespace {
 
 using http::ApiError;
 using nlohmann::json;
-
-constexpr int kMaxPage = 1000;
 
 std::int64_t exploration_id(const http::RouteRequest& r) {
   try {
@@ -50,15 +49,10 @@ http::HttpResponse submit(MissionService& activities, const http::RouteRequest& 
 }
 
 http::HttpResponse list(MissionService& activities, const http::RouteRequest& r) {
-  std::optional<MissionState> state;
-  if (const std::string* s = r.query("state")) {
-    state = mission_state_named(*s);
-    if (!state) throw ApiError(400, "invalid_value", "unknown state '" + *s + "'", "state");
-  }
-  const int limit = static_cast<int>(http::query_integer(r, "limit", 50, 1, kMaxPage));
-  const std::int64_t before = http::query_integer(r, "before", 0, 0, INT64_MAX);
+  const ActivityPage page = activity_page(r);
   json rows = json::array();
-  for (const ExplorationRow& row : activities.list_explorations(state, limit, before)) {
+  for (const ExplorationRow& row :
+       activities.list_explorations(page.state, page.limit, page.before)) {
     rows.push_back(exploration_json(row));
   }
   return http::json_response(200, {{"explorations", rows}});

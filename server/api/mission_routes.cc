@@ -9,6 +9,7 @@
 #include <string>
 
 #include "core/perception/keyphrase.h"
+#include "server/api/activity_page.h"
 #include "server/api/mission_json.h"
 #include "server/http/api_error.h"
 #include "server/http/base64.h"
@@ -64,15 +65,9 @@ http::HttpResponse submit(MissionService& missions, const http::RouteRequest& r)
 }
 
 http::HttpResponse list(MissionService& missions, const http::RouteRequest& r) {
-  std::optional<MissionState> state;
-  if (const std::string* s = r.query("state")) {
-    state = mission_state_named(*s);
-    if (!state) throw ApiError(400, "invalid_value", "unknown state '" + *s + "'", "state");
-  }
-  const int limit = static_cast<int>(http::query_integer(r, "limit", 50, 1, kMaxPage));
-  const std::int64_t before = http::query_integer(r, "before", 0, 0, INT64_MAX);
+  const ActivityPage page = activity_page(r);
   json rows = json::array();
-  for (const MissionRow& row : missions.list(state, limit, before))
+  for (const MissionRow& row : missions.list(page.state, page.limit, page.before))
     rows.push_back(mission_json(row));
   return http::json_response(200, {{"missions", rows}});
 }

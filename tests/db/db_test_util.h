@@ -61,6 +61,13 @@ inline GraphStoreOptions quiet() {
   return options;
 }
 
+// A write connection that does not log its "opened" line.
+inline DatabaseOptions quiet_writer() {
+  DatabaseOptions options;
+  options.log_open = false;
+  return options;
+}
+
 }  // namespace vlpg::testing
 
 #endif  // VLPG_TESTS_DB_DB_TEST_UTIL_H_

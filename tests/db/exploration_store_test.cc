@@ -15,11 +15,7 @@ namespace {
 
 using testing::TempDir;
 
-DatabaseOptions quiet_writer() {
-  DatabaseOptions options;
-  options.log_open = false;
-  return options;
-}
+using testing::quiet_writer;
 
 class ExplorationStoreTest : public ::testing::Test {
  protected:

@@ -11,11 +11,7 @@ namespace {
 
 using testing::TempDir;
 
-DatabaseOptions quiet_writer() {
-  DatabaseOptions options;
-  options.log_open = false;
-  return options;
-}
+using testing::quiet_writer;
 
 int table_count(Database& db) {
   Statement query = db.prepare("SELECT COUNT(*) FROM sqlite_master WHERE type = 'table'");
