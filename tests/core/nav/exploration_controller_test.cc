@@ -254,6 +254,70 @@ TEST(ExplorationControllerTest, WithoutAnEmbeddingFramesGoToOnFrame) {
   EXPECT_EQ(r.nodes_inserted, 0);
 }
 
+// The simulated robot whose map grows by 'margin' unknown cells on every side once its clock
+// passes 'grow_after_s', as a SLAM back end that extends its map does (the origin moves too).
+class GrowingMapRobot final : public Robot {
+ public:
+  GrowingMapRobot(SimulatedRobot& inner, double grow_after_s, int margin)
+      : inner_(inner), grow_after_s_(grow_after_s), margin_(margin) {}
+  RobotCapabilities capabilities() const override { return inner_.capabilities(); }
+  double now_s() const override { return inner_.now_s(); }
+  UnicycleState state() const override { return inner_.state(); }
+  const OccupancyGrid& occupancy() const override {
+    if (!grown()) return inner_.occupancy();
+    if (padded_version_ != inner_.occupancy_version()) {
+      const OccupancyGrid& m = inner_.occupancy();
+      const double r = m.resolution();
+      padded_ = OccupancyGrid::filled(
+          m.width() + 2 * margin_, m.height() + 2 * margin_, r,
+          Pose2{m.origin().x - margin_ * r, m.origin().y - margin_ * r, m.origin().theta},
+          OccupancyGrid::kUnknown);
+      for (int y = 0; y < m.height(); ++y) {
+        for (int x = 0; x < m.width(); ++x)
+          padded_.set_value({x + margin_, y + margin_}, m.value({x, y}));
+      }
+      padded_version_ = inner_.occupancy_version();
+    }
+    return padded_;
+  }
+  std::uint64_t occupancy_version() const override {
+    return inner_.occupancy_version() + (grown() ? (std::uint64_t{1} << 40) : 0);
+  }
+  RobotObservation observe(std::string_view phrase) override { return inner_.observe(phrase); }
+  std::optional<CameraFrame> latest_frame() const override { return inner_.latest_frame(); }
+  void command_velocity(const UnicycleCommand& c) override { inner_.command_velocity(c); }
+  void navigate_to(const Pose2& goal) override { inner_.navigate_to(goal); }
+  NavigationStatus navigation_status() const override { return inner_.navigation_status(); }
+  void stop() override { inner_.stop(); }
+
+ private:
+  bool grown() const { return inner_.now_s() >= grow_after_s_; }
+  SimulatedRobot& inner_;
+  double grow_after_s_;
+  int margin_;
+  mutable OccupancyGrid padded_ = OccupancyGrid::filled(1, 1, 1.0, Pose2{}, 0);
+  mutable std::uint64_t padded_version_ = 0;
+};
+
+// A map that changes size mid-exploration: frontiers, coverage and the costmap follow the new
+// grid, and exploration goes on to its end over the larger map.
+TEST(ExplorationControllerTest, AMapThatChangesSizeMidExplorationIsFollowed) {
+  const World world = two_rooms();
+  SimulatedRobot inner(world, {1.0, 3.0, 0.0}, mapping_robot());
+  GrowingMapRobot robot(inner, 20.0, 12);
+  ExplorationOptions options;
+  options.max_robot_time_s = 300.0;
+  ExplorationController controller(robot, {}, options);
+  while (controller.tick()) inner.step();
+  const ExplorationResult& r = controller.result();
+  EXPECT_TRUE(r.stop == ExplorationStop::kNoReachableFrontier ||
+              r.stop == ExplorationStop::kMaxRobotTime)
+      << r.reason;
+  EXPECT_EQ(r.known_map.width(), kWidth + 24) << "the result holds the grown map";
+  EXPECT_GT(r.explored_m2, 25.0) << "both rooms (32 m^2), after the map grew";
+  EXPECT_EQ(inner.collisions(), 0);
+}
+
 TEST(ExplorationControllerTest, RejectsBadOptions) {
   const World world = two_rooms();
   SimulatedRobot robot(world, {1.0, 3.0, 0.0}, mapping_robot());
