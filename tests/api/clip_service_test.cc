@@ -4,9 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
+#include <thread>
 
 #include "core/perception/clip/clip_encoder.h"
 #include "server/http/base64.h"
@@ -36,25 +38,26 @@ cv::Mat test_frame(int seed) {
 
 class ClipServiceTest : public ::testing::Test {
  protected:
-  ServerProcess::Config clip_config() const {
-    return {dir_.path() / "clip.sqlite",
-            {},
-            {"--perception", "clip", "--clip-weights", kWeights, "--clip-vocab", kVocab,
-             "--clip-text-heads", "2"},  // The tiny model's (its width 32 / 64 would be 0).
-            {}};
+  ServerProcess::Config clip_config(std::vector<std::string> extra = {}) const {
+    std::vector<std::string> args = {
+        "--perception",      "clip", "--clip-weights", kWeights, "--clip-vocab", kVocab,
+        "--clip-text-heads", "2"};  // The tiny model's (its width 32 / 64 would be 0).
+    args.insert(args.end(), extra.begin(), extra.end());
+    return {dir_.path() / "clip.sqlite", {}, std::move(args), {}};
   }
   TempDir dir_;
 };
 
 TEST_F(ClipServiceTest, RobotsPostFramesAndTheServiceEmbedsThem) {
-  ServerProcess server(clip_config());
+  // No first-start exploration: only the posted frames make nodes here.
+  ServerProcess server(clip_config({"--explore-on-empty", "false"}));
   ApiClient client(server.port());
   const json graph = client.get("/api/v1/graph").json();
   const ClipEncoder reference(ClipEncoderOptions{kWeights, kVocab, {1, 2}});
   EXPECT_EQ(graph["encoder_id"], reference.id());
   EXPECT_EQ(graph["encoder_id"].get<std::string>().rfind("clip:vit:", 0), 0u) << graph.dump();
   EXPECT_EQ(graph["dim"], reference.dim());
-  EXPECT_EQ(graph["nodes"], 0);  // No exploration: the simulator cannot make CLIP embeddings.
+  EXPECT_EQ(graph["nodes"], 0);
 
   const cv::Mat frame = test_frame(0);
   const std::string jpeg = jpeg_of(frame);
@@ -104,6 +107,23 @@ TEST_F(ClipServiceTest, RobotsPostFramesAndTheServiceEmbedsThem) {
   const ApiResponse q = client.post("/api/v1/viewpoints", json{{"object", "stove"}, {"k", 2}});
   ASSERT_EQ(q.status, 200u) << q.body;
   EXPECT_EQ(q.json()["top_k_size"], 2);
+}
+
+// With CLIP a first start explores too: the in-process robot's painted frames, embedded by
+// CLIP in the service, build the graph.
+TEST_F(ClipServiceTest, AFirstStartExploresWithClipFromTheRobotsPixels) {
+  ServerProcess server(clip_config({"--explore-max-sim-time-s", "8", "--sim-rate", "4"}));
+  ApiClient client(server.port());
+  json row;
+  for (int i = 0; i < 300; ++i) {
+    row = client.get("/api/v1/explorations/1").json();
+    if (row["state"] == "succeeded" || row["state"] == "aborted") break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  ASSERT_EQ(row["state"], "succeeded") << row.dump(2);
+  const int added = row["result"]["nodes_added"].get<int>();
+  EXPECT_GT(added, 0);
+  EXPECT_EQ(client.get("/api/v1/graph").json()["nodes"], added);
 }
 
 TEST_F(ClipServiceTest, AGraphBuiltWithAnotherEncoderIsRefused) {
