@@ -27,8 +27,11 @@ struct CameraCoverageOptions {
   // Viewpoints keep this clearance from obstacles (one at a door frame stalls the follower), m.
   double viewpoint_clearance_m = 0.35;
   double heading_tolerance_rad = 0.3;  // A viewpoint is reached facing its target this well, rad.
-  // Theta*'s lethal radius for viewpoints is the robot's plus this, m, >= 0 (the missions').
-  double planning_margin_m = 0.1;
+  // Theta*'s lethal radius for viewpoints is the robot's plus this, m, >= 0. Three of the local
+  // planner's pose sigmas (0.05 m): with the missions' 0.1 m Theta* led through 0.6 m gaps
+  // between a bar stool and a chair where the follower's collision risk held the robot still,
+  // and the nursery's viewpoint was given up (issue 18).
+  double planning_margin_m = 0.15;
   double map_refresh_s = 1.0;  // The raycast map follows the robot's at most this often, s, >= 0.
 
   // Throws std::invalid_argument naming the first field out of range.

@@ -39,7 +39,8 @@ bool GoalNavigator::start(const Pose2& goal, double heading_tolerance_rad) {
   } else {
     robot_.navigate_to(goal);
   }
-  best_distance_m_ = distance(robot, goal);
+  best_distance_m_ = distance_to_goal(robot);
+  progress_position_ = robot.translation();
   best_heading_error_rad_ = std::abs(angle_difference(robot.theta, goal.theta));
   progress_time_s_ = robot_.now_s();
   status_ = GoalStatus::kActive;
@@ -125,9 +126,14 @@ GoalNavigatorStep GoalNavigator::final_turn(double heading_error) {
 
 bool GoalNavigator::note_progress(const UnicycleState& state, double heading_error) {
   bool progressed = false;
-  const double to_goal = distance(state.pose, *goal_);
-  if (to_goal < best_distance_m_ - options_.stuck_progress_m) {
+  const double to_goal = distance_to_goal(state.pose);
+  // A new path that doubles back past a robot standing still shortens its path distance as the
+  // follower skips the waypoints near it: only a robot that also moved has made progress.
+  const double moved = (state.pose.translation() - progress_position_).norm();
+  if (to_goal < best_distance_m_ - options_.stuck_progress_m &&
+      moved >= 0.5 * options_.stuck_progress_m) {
     best_distance_m_ = to_goal;
+    progress_position_ = state.pose.translation();
     progressed = true;
   }
   if (turning_ && std::abs(heading_error) < best_heading_error_rad_ - options_.stuck_progress_rad) {
@@ -136,6 +142,13 @@ bool GoalNavigator::note_progress(const UnicycleState& state, double heading_err
   }
   if (progressed) progress_time_s_ = robot_.now_s();
   return progressed;
+}
+
+double GoalNavigator::distance_to_goal(const Pose2& pose) const {
+  // Along the path: the straight line to a goal behind a wall grows while the robot drives the
+  // detour around it (a viewpoint north of a kitchen island, reached by the south).
+  return follower_ ? follower_->progress().path_distance(pose.translation())
+                   : distance(pose, *goal_);
 }
 
 GoalNavigatorStep GoalNavigator::fail(GoalFailure failure, const std::string& reason) {
@@ -166,7 +179,10 @@ bool GoalNavigator::plan_path(const Pose2& robot) {
     path.waypoints.back() = *goal_;
     path.waypoints.front() = robot;
     path_ = path.waypoints;
+    // The progress made towards the next stuck_progress_m carries over to the new path.
+    const double earned = follower_ ? distance_to_goal(robot) - best_distance_m_ : 0.0;
     follower_.emplace(std::move(path.waypoints), options_.follower);
+    best_distance_m_ = distance_to_goal(robot) - earned;
     return true;
   } catch (const PlannerError& e) {
     reason_ = e.what();

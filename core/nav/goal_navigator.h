@@ -1,6 +1,7 @@
 #ifndef VLPG_CORE_NAV_GOAL_NAVIGATOR_H_
 #define VLPG_CORE_NAV_GOAL_NAVIGATOR_H_
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -80,6 +81,7 @@ class GoalNavigator {
   GoalNavigatorStep tick_goal_pose();
   GoalNavigatorStep final_turn(double heading_error);
   bool note_progress(const UnicycleState& state, double heading_error);
+  double distance_to_goal(const Pose2& pose) const;
   GoalNavigatorStep fail(GoalFailure failure, const std::string& reason);
 
   Robot& robot_;
@@ -96,7 +98,8 @@ class GoalNavigator {
   std::vector<Pose2> path_;
   std::optional<WaypointFollower> follower_;
   double next_replan_s_ = 0.0;
-  double best_distance_m_ = 0.0;
+  double best_distance_m_ = 0.0;  // The least distance_to_goal() since the last progress.
+  Eigen::Vector2d progress_position_ = Eigen::Vector2d::Zero();  // Where that was, map frame.
   double best_heading_error_rad_ = 0.0;
   double progress_time_s_ = 0.0;
   int stuck_replans_ = 0;

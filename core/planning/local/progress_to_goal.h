@@ -32,6 +32,9 @@ class ProgressToGoal : public ProgressTerm {
 
   // Navigation distance of 'pose' to the goal, m.
   double navigation_distance(const Pose2& pose) const;
+  // Its heading-free part: the path length left from 'p' along the waypoints from the active
+  // one on, m (what a stuck test measures progress by: a detour first leads away from the goal).
+  double path_distance(const Eigen::Vector2d& p) const;
 
   const std::vector<Pose2>& waypoints() const { return waypoints_; }
   std::size_t active() const { return active_; }
@@ -42,9 +45,6 @@ class ProgressToGoal : public ProgressTerm {
   void set_active(std::size_t index);
 
  private:
-  // The heading-free part of navigation_distance, m.
-  double path_distance(const Eigen::Vector2d& p) const;
-
   std::vector<Pose2> waypoints_;
   std::vector<double> remaining_m_;  // Path length from waypoint j to the goal.
   ProgressToGoalOptions options_;

@@ -128,6 +128,64 @@ TEST(GoalNavigatorTest, TurningInPlaceAtTheGoalIsProgressNotStuck) {
             options.follower.goal_heading_tolerance_rad);
 }
 
+// A robot whose wheels do not turn: every command is lost.
+class FrozenRobot final : public Robot {
+ public:
+  explicit FrozenRobot(SimulatedRobot& robot) : robot_(robot) {}
+  RobotCapabilities capabilities() const override { return robot_.capabilities(); }
+  double now_s() const override { return robot_.now_s(); }
+  UnicycleState state() const override { return robot_.state(); }
+  const OccupancyGrid& occupancy() const override { return robot_.occupancy(); }
+  std::uint64_t occupancy_version() const override { return robot_.occupancy_version(); }
+  RobotObservation observe(std::string_view phrase) override { return robot_.observe(phrase); }
+  std::optional<CameraFrame> latest_frame() const override { return robot_.latest_frame(); }
+  void command_velocity(const UnicycleCommand&) override { robot_.stop(); }
+  void navigate_to(const Pose2& goal) override { robot_.navigate_to(goal); }
+  NavigationStatus navigation_status() const override { return robot_.navigation_status(); }
+  void stop() override { robot_.stop(); }
+
+ private:
+  SimulatedRobot& robot_;
+};
+
+// Issue 18: from the kitchen corner of the default house (south of the bar stools) to the
+// nursery's viewpoint in the hallway the wide path runs west through the living room, first
+// away from the goal. Progress is measured along the path, so the detour is not "stuck" (it was
+// given up after 10 s, straight-line distance growing, and the nursery never got a view).
+TEST(GoalNavigatorTest, ADetourThatLeadsAwayFromTheGoalIsProgressNotStuck) {
+  const World world = server::load_world(VLPG_SOURCE_DIR "/server/worlds/two_bedroom_house");
+  SimulatedRobotOptions robot_options;
+  robot_options.frame_pixels = false;
+  SimulatedRobot robot(world, {9.03, 0.97, deg_to_rad(-22.0)}, robot_options);
+  GoalNavigatorOptions options;
+  options.planning_margin_m = 0.15;  // Exploration's viewpoints: the 0.6 m gaps are planned around.
+  options.stuck_replans = 0;         // Exploration's: the first stuck verdict fails the goal.
+  GoalNavigator navigator(robot, options);
+  const Pose2 goal{8.58, 6.08, deg_to_rad(76.0)};
+  const double straight = distance(robot.state().pose, goal);
+  const Drive d = drive(navigator, robot, goal);
+  EXPECT_EQ(d.status, GoalStatus::kReached) << navigator.failure_reason();
+  EXPECT_GT(d.seconds, options.stuck_timeout_s);
+  EXPECT_EQ(robot.collisions(), 0);
+  std::printf("[ detour ] %.1f m straight, %.1f s driven\n", straight, d.seconds);
+}
+
+// A robot that stands still while the navigator replans now and then is stuck, however its
+// new paths start (Theta* from the nearest free cell can double back past the robot).
+TEST(GoalNavigatorTest, ARobotThatDoesNotMoveIsStuckDespiteReplans) {
+  const World world = server::load_world(VLPG_SOURCE_DIR "/server/worlds/two_bedroom_house");
+  SimulatedRobot sim(world, {1.5, 6.2, 0.0}, SimulatedRobotOptions{});
+  FrozenRobot robot(sim);
+  GoalNavigatorOptions options;
+  options.stuck_replans = 0;
+  options.replan_period_s = 0.5;
+  GoalNavigator navigator(robot, options);
+  const Drive d = drive(navigator, sim, {8.0, 6.2, 0.0});
+  EXPECT_EQ(d.status, GoalStatus::kFailed);
+  EXPECT_EQ(navigator.failure(), GoalFailure::kStuck);
+  EXPECT_LT(d.seconds, options.stuck_timeout_s + 1.0);
+}
+
 // A robot whose turn commands are lost (a broken motor, a driver that clamps w).
 class NoTurnRobot final : public Robot {
  public:
