@@ -128,10 +128,11 @@ TEST(GoalNavigatorTest, TurningInPlaceAtTheGoalIsProgressNotStuck) {
             options.follower.goal_heading_tolerance_rad);
 }
 
-// A robot whose wheels do not turn: every command is lost.
-class FrozenRobot final : public Robot {
+// A robot whose turn commands are lost (a broken motor, a driver that clamps w) and, unless
+// it 'drives', its speed commands too.
+class NoTurnRobot final : public Robot {
  public:
-  explicit FrozenRobot(SimulatedRobot& robot) : robot_(robot) {}
+  NoTurnRobot(SimulatedRobot& robot, bool drives) : robot_(robot), drives_(drives) {}
   RobotCapabilities capabilities() const override { return robot_.capabilities(); }
   double now_s() const override { return robot_.now_s(); }
   UnicycleState state() const override { return robot_.state(); }
@@ -139,13 +140,16 @@ class FrozenRobot final : public Robot {
   std::uint64_t occupancy_version() const override { return robot_.occupancy_version(); }
   RobotObservation observe(std::string_view phrase) override { return robot_.observe(phrase); }
   std::optional<CameraFrame> latest_frame() const override { return robot_.latest_frame(); }
-  void command_velocity(const UnicycleCommand&) override { robot_.stop(); }
+  void command_velocity(const UnicycleCommand& c) override {
+    robot_.command_velocity({drives_ ? c.v_mps : 0.0, 0.0});
+  }
   void navigate_to(const Pose2& goal) override { robot_.navigate_to(goal); }
   NavigationStatus navigation_status() const override { return robot_.navigation_status(); }
   void stop() override { robot_.stop(); }
 
  private:
   SimulatedRobot& robot_;
+  bool drives_;
 };
 
 // Issue 18: from the kitchen corner of the default house (south of the bar stools) to the
@@ -175,7 +179,7 @@ TEST(GoalNavigatorTest, ADetourThatLeadsAwayFromTheGoalIsProgressNotStuck) {
 TEST(GoalNavigatorTest, ARobotThatDoesNotMoveIsStuckDespiteReplans) {
   const World world = server::load_world(VLPG_SOURCE_DIR "/server/worlds/two_bedroom_house");
   SimulatedRobot sim(world, {1.5, 6.2, 0.0}, SimulatedRobotOptions{});
-  FrozenRobot robot(sim);
+  NoTurnRobot robot(sim, /*drives=*/false);
   GoalNavigatorOptions options;
   options.stuck_replans = 0;
   options.replan_period_s = 0.5;
@@ -186,32 +190,10 @@ TEST(GoalNavigatorTest, ARobotThatDoesNotMoveIsStuckDespiteReplans) {
   EXPECT_LT(d.seconds, options.stuck_timeout_s + 1.0);
 }
 
-// A robot whose turn commands are lost (a broken motor, a driver that clamps w).
-class NoTurnRobot final : public Robot {
- public:
-  explicit NoTurnRobot(SimulatedRobot& robot) : robot_(robot) {}
-  RobotCapabilities capabilities() const override { return robot_.capabilities(); }
-  double now_s() const override { return robot_.now_s(); }
-  UnicycleState state() const override { return robot_.state(); }
-  const OccupancyGrid& occupancy() const override { return robot_.occupancy(); }
-  std::uint64_t occupancy_version() const override { return robot_.occupancy_version(); }
-  RobotObservation observe(std::string_view phrase) override { return robot_.observe(phrase); }
-  std::optional<CameraFrame> latest_frame() const override { return robot_.latest_frame(); }
-  void command_velocity(const UnicycleCommand& c) override {
-    robot_.command_velocity({c.v_mps, 0.0});
-  }
-  void navigate_to(const Pose2& goal) override { robot_.navigate_to(goal); }
-  NavigationStatus navigation_status() const override { return robot_.navigation_status(); }
-  void stop() override { robot_.stop(); }
-
- private:
-  SimulatedRobot& robot_;
-};
-
 TEST(GoalNavigatorTest, ARobotThatCannotTurnFailsAtTheGoalWithAReason) {
   const World world = server::load_world(VLPG_SOURCE_DIR "/server/worlds/two_bedroom_house");
   SimulatedRobot sim(world, {1.5, 6.2, 0.0}, SimulatedRobotOptions{});
-  NoTurnRobot robot(sim);
+  NoTurnRobot robot(sim, /*drives=*/true);
   GoalNavigatorOptions options;
   options.stuck_timeout_s = 2.0;
   GoalNavigator navigator(robot, options);
