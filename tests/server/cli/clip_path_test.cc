@@ -21,8 +21,10 @@ constexpr double kExploreSeconds = 60.0;  // Robot time: the hallway and the roo
 // In the living room, off the hallway; seed 1 finds it with the shipped model. Of the objects
 // tried after this exploration with the shared navigator (heading arrival), coffee table,
 // television and bed were found; sofa, bar stool, stove and refrigerator were not: the shipped
-// model's detector is under-trained (recall about 0.5, docs/sim_clip_model.md).
-constexpr char kObject[] = "coffee table";
+// model's detector is under-trained (recall about 0.5, docs/sim_clip_model.md). Since stuck
+// progress is measured along the path (issue 18) the coffee table's episode of seed 1 ends
+// not_found after this 60 s exploration, while `vlpg-nav eval` on a CLI-explored graph finds it.
+constexpr char kObject[] = "television";
 
 TEST(ClipPathTest, ExploresPartOfTheHouseAndFindsAnObjectWithAMission) {
   vlpg::testing::TempDir dir;
