@@ -252,6 +252,28 @@ void GraphStore::retire_node(GraphId graph, NodeId node) {
   transaction.commit();
 }
 
+void GraphStore::insert_replacing(GraphId graph, const Node& node, std::span<const float> embedding,
+                                  std::span<const NodeId> stale) {
+  const GraphInfo info = graph_info(graph);
+  check_node(node, embedding, info.dim);
+  Transaction transaction(*db_);
+  const NodeWrite write{node, embedding};
+  insert_node_rows(info, std::span(&write, 1));
+  Statement update = db_->prepare(
+      "UPDATE nodes SET retired = 1, replaced_by = ?3, retired_at = ?4 "
+      "WHERE graph_id = ?1 AND node_id = ?2 AND retired = 0");
+  for (const NodeId id : stale) {
+    update.bind(1, graph.value).bind(2, id).bind(3, node.id).bind(4, node.stamp_s).run();
+    if (db_->changes() == 0) {
+      throw DbError(DbErrorCode::kUnknownNode,
+                    "cannot retire " + node_name(graph, id) + ": not a live node; nothing written");
+    }
+    update.reset();
+  }
+  bump_revision(graph);
+  transaction.commit();
+}
+
 void GraphStore::delete_node(GraphId graph, NodeId node) {
   graph_info(graph);
   Transaction transaction(*db_);
@@ -274,7 +296,7 @@ std::int64_t GraphStore::node_count(GraphId graph) {
 std::optional<StoredNode> GraphStore::load_node(GraphId graph, NodeId node) {
   const GraphInfo info = graph_info(graph);
   Statement query = db_->prepare(
-      "SELECT stamp, x, y, theta, embedding, retired FROM nodes "
+      "SELECT stamp, x, y, theta, embedding, retired, replaced_by, retired_at FROM nodes "
       "WHERE graph_id = ?1 AND node_id = ?2");
   if (!query.bind(1, graph.value).bind(2, node).step()) return std::nullopt;
   StoredNode stored;
@@ -283,6 +305,8 @@ std::optional<StoredNode> GraphStore::load_node(GraphId graph, NodeId node) {
   stored.embedding.resize(static_cast<std::size_t>(info.dim));
   decode_embedding(query.column_blob(4), stored.embedding);
   stored.retired = query.column_int64(5) != 0;
+  if (!query.column_is_null(6)) stored.replaced_by = query.column_int64(6);
+  if (!query.column_is_null(7)) stored.retired_at_s = query.column_double(7);
   return stored;
 }
 

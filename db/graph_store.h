@@ -79,6 +79,11 @@ class GraphStore {
   void insert_edges(GraphId graph, std::span<const Edge> edges);
   // All-or-nothing: kUnknownNode or kNonFinitePose leave every pose unchanged.
   void update_poses(GraphId graph, std::span<const std::pair<NodeId, Pose2>> poses);
+  // Inserts 'node' and retires the live nodes 'stale' it replaces (each marked replaced_by
+  // node.id, retired_at node.stamp_s), in one transaction: same errors as insert_node, and
+  // kUnknownNode when a stale node is not a live node (nothing written).
+  void insert_replacing(GraphId graph, const Node& node, std::span<const float> embedding,
+                        std::span<const NodeId> stale);
   // Soft delete: the row stays, load_graph() skips it and its edges. kUnknownNode.
   void retire_node(GraphId graph, NodeId node);
   // Hard delete of the row and (cascade) its edges. kUnknownNode.

@@ -107,10 +107,18 @@ constexpr std::string_view kSchemaV3 = R"sql(
 ALTER TABLE graphs ADD COLUMN revision INTEGER NOT NULL DEFAULT 0;
 )sql";
 
-constexpr std::array<Migration, 3> kMigrations = {{
+// Schema v4: a node retired because a fresh view of its place no longer matched it keeps the
+// node that replaced it and the stamp of that view (graph upkeep, StaleViewOptions).
+constexpr std::string_view kSchemaV4 = R"sql(
+ALTER TABLE nodes ADD COLUMN replaced_by INTEGER;
+ALTER TABLE nodes ADD COLUMN retired_at REAL;
+)sql";
+
+constexpr std::array<Migration, 4> kMigrations = {{
     {1, "pose graph: sites, encoders, graphs, nodes, edges, maps", kSchemaV1},
     {2, "missions and mission events", kSchemaV2},
     {3, "graph revisions", kSchemaV3},
+    {4, "stale nodes: replaced_by and retired_at", kSchemaV4},
 }};
 
 constexpr std::string_view kCreateVersionTable = R"sql(

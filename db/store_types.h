@@ -3,6 +3,7 @@
 
 #include <compare>
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <vector>
@@ -43,6 +44,10 @@ struct StoredNode {
   Node node;
   std::vector<float> embedding;
   bool retired = false;
+  // Retired as stale by a fresh view of the same place (StaleViewOptions): that view's node and
+  // its stamp; nullopt for nodes retired otherwise, or live.
+  std::optional<NodeId> replaced_by;
+  std::optional<double> retired_at_s;
 };
 
 }  // namespace vlpg

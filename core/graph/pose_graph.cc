@@ -171,6 +171,22 @@ void PoseGraph::update_poses(std::span<const std::pair<NodeId, Pose2>> poses) {
   }
 }
 
+std::vector<NodeId> PoseGraph::nodes_within(const Eigen::Vector2d& center, double radius_m) const {
+  std::vector<std::int64_t> ids;
+  spatial_.query_radius(
+      center, radius_m,
+      [this](std::int64_t id) { return nodes_[row_by_id_.at(id)].pose.translation(); }, ids);
+  return {ids.begin(), ids.end()};
+}
+
+double PoseGraph::similarity(NodeId id, std::span<const float> unit) const {
+  std::vector<float> row(static_cast<std::size_t>(options_.dim));
+  embeddings_.decode_row(row_by_id_.at(id), row);
+  double dot = 0.0;
+  for (std::size_t j = 0; j < row.size(); ++j) dot += static_cast<double>(row[j]) * unit[j];
+  return dot;
+}
+
 void PoseGraph::reserve(std::size_t nodes) {
   nodes_.reserve(nodes);
   embeddings_.reserve(nodes);

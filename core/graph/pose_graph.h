@@ -94,6 +94,11 @@ class PoseGraph {
   // Removes a node, its edges and its embedding row; returns false if 'id' is unknown.
   bool remove_node(NodeId id);
 
+  // The nodes whose pose lies within 'radius_m' of 'center' (any order).
+  std::vector<NodeId> nodes_within(const Eigen::Vector2d& center, double radius_m) const;
+  // The cosine similarity of node 'id''s embedding to the unit vector 'unit' (length dim()).
+  double similarity(NodeId id, std::span<const float> unit) const;
+
   // Reserves room for 'nodes' nodes (loading from storage knows the count up front).
   void reserve(std::size_t nodes);
 

@@ -109,6 +109,13 @@ void register_robot_link(http::HttpServer& server, http::MetricsRegistry& metric
   metrics.counter_callback("vlpg_robot_invalid_messages_total",
                            "robot-link messages refused with an error reply",
                            [&link] { return static_cast<double>(link.status().invalid_messages); });
+  metrics.counter_callback(
+      "vlpg_robot_stale_messages_total",
+      "robot odometry, frames and detections stamped before the last of their kind (dropped)",
+      [&link] { return static_cast<double>(link.status().stale_messages); });
+  metrics.counter_callback(
+      "vlpg_robot_undecodable_frames_total", "robot camera frames the service could not decode",
+      [&link] { return static_cast<double>(link.status().undecodable_frames); });
 }
 
 }  // namespace vlpg::server

@@ -21,6 +21,7 @@
 #include "server/robot/remote_robot_driver.h"
 #include "server/robot/ros2/ros2_robot_driver.h"
 #include "server/robot/sim_robot_driver.h"
+#include "server/service/perception_wiring.h"
 #include "server/service/ros2_serve_options.h"
 #include "server/service/world_ground_truth.h"
 #include "server/world/world_json.h"
@@ -98,14 +99,18 @@ std::unique_ptr<robot::RobotDriver> mission_robot(const GraphService& graph,
                                                   const MissionServiceOptions& m,
                                                   robot::RobotLink* link,
                                                   robot::ros2::Ros2Link* ros2,
-                                                  const robot::ros2::Ros2Options& ros2_options) {
+                                                  const robot::ros2::Ros2Options& ros2_options,
+                                                  std::shared_ptr<DetectionWorker> detections) {
   // A ROS 2 robot's frames are detected by the graph's frame detector (CLIP) when there is one,
   // else its boxes come from its detections topic.
   if (ros2) {
-    return std::make_unique<robot::ros2::Ros2RobotDriver>(
-        *ros2, graph.world().map, graph.frame_detector().get(), ros2_options);
+    return std::make_unique<robot::ros2::Ros2RobotDriver>(*ros2, graph.world().map,
+                                                          std::move(detections), ros2_options);
   }
-  if (link) return std::make_unique<robot::RemoteRobotDriver>(*link, graph.world().map);
+  if (link) {
+    return std::make_unique<robot::RemoteRobotDriver>(*link, graph.world().map,
+                                                      std::move(detections));
+  }
   return std::make_unique<robot::SimRobotDriver>(graph.world(), m.start, m.robot, m.sim_rate,
                                                  graph.frame_detector());
 }
@@ -215,9 +220,13 @@ int serve(const ServeOptions& options, http::JsonLog& log) {
   const MissionServiceOptions mission = mission_options(options, *graph);
   // The world is the simulator's, and the truth of a simulated remote robot that reports its
   // true pose; a real robot reports none, so nothing is scored.
-  MissionService missions(mission_robot(*graph, mission, link.get(), ros2_link.get(), ros2),
-                          mission_hooks(*graph, log), hub, log, mission,
-                          std::make_unique<WorldGroundTruth>(graph->world(), mission.robot.camera));
+  // The graph's frame detector on a remote or ROS 2 robot's frames, on its own thread.
+  std::shared_ptr<DetectionWorker> detections = make_detection_worker(*graph, options);
+  if (detections) register_detection_metrics(metrics, detections);
+  MissionService missions(
+      mission_robot(*graph, mission, link.get(), ros2_link.get(), ros2, detections),
+      mission_hooks(*graph, log), hub, log, mission,
+      std::make_unique<WorldGroundTruth>(graph->world(), mission.robot.camera));
   register_mission_routes(router, missions);
   register_robot_routes(router, missions, link.get(), ros2_link.get());
   register_mission_metrics(metrics, missions);

@@ -16,9 +16,12 @@ namespace {
 
 struct SimRobotArgs {
   robot::SimRobotClientOptions client;
+  bool known_map = false;  // --known-map: no SLAM map, the world's whole map.
   std::filesystem::path world = default_world_dir();
   std::optional<Pose2> start;
 };
+
+constexpr double kPixelsOnlyFramePeriodS = 0.1;  // s: one frame per control period.
 
 constexpr char kUsage[] =
     "usage: vlpg-nav sim-robot --connect ws://HOST:PORT/api/v1/robot [options]\n"
@@ -29,7 +32,12 @@ constexpr char kUsage[] =
     "  --world DIR          world folder (default: the shipped two_bedroom_house)\n"
     "  --start x,y,theta    start pose, m, m, rad (default: the world's default start)\n"
     "  --rate R             simulated seconds per wall second (default 1)\n"
-    "  --name NAME          the robot's name in hello (default sim-robot)\n";
+    "  --name NAME          the robot's name in hello (default sim-robot)\n"
+    "  --pixels-only        a robot as a real one is: noisy odometry, the map its range sensor\n"
+    "                       builds, JPEG frames, cmd_vel; no detections (the service detects)\n"
+    "  --known-map          with --pixels-only: the robot's map is a saved map of the whole\n"
+    "                       world (a robot localizing in the map of an earlier SLAM run)\n"
+    "  --frame-period S     a JPEG frame every S robot seconds (default 0.2; 0.1 pixels-only)\n";
 
 // ws://host:port/path (no TLS: the link is meant for loopback or a private network).
 void parse_url(const std::string& url, robot::SimRobotClientOptions& o) {
@@ -52,8 +60,13 @@ SimRobotArgs parse_args(std::span<const std::string> args) {
   SimRobotArgs a;
   if (const char* token = std::getenv("VLPG_TOKEN")) a.client.token = token;
   bool connect = false;
+  std::optional<double> frame_period_s;
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& flag = args[i];
+    if (flag == "--pixels-only" || flag == "--known-map") {
+      (flag == "--pixels-only" ? a.client.pixels_only : a.known_map) = true;
+      continue;
+    }
     if (i + 1 >= args.size()) throw UsageError(flag + ": expected a value (sim-robot --help)");
     const std::string& value = args[++i];
     if (flag == "--connect") {
@@ -67,6 +80,8 @@ SimRobotArgs parse_args(std::span<const std::string> args) {
       a.start = parse_pose(flag, value);
     } else if (flag == "--rate") {
       a.client.rate = parse_double(flag, value, 0.0);
+    } else if (flag == "--frame-period") {
+      frame_period_s = parse_double(flag, value, 0.0);
     } else if (flag == "--name") {
       if (value.empty() || value.size() > 64) throw UsageError("--name: 1 to 64 characters");
       a.client.name = value;
@@ -75,6 +90,12 @@ SimRobotArgs parse_args(std::span<const std::string> args) {
     }
   }
   if (!connect) throw UsageError("--connect URL is required (sim-robot --help)");
+  if (a.known_map && !a.client.pixels_only) {
+    throw UsageError("--known-map goes with --pixels-only (sim-robot --help)");
+  }
+  // A detector on the service side gets a frame per control period: 10 Hz is then possible.
+  a.client.frame_period_s =
+      frame_period_s.value_or(a.client.pixels_only ? kPixelsOnlyFramePeriodS : 0.2);
   return a;
 }
 
@@ -97,12 +118,15 @@ int run_sim_robot(std::span<const std::string> args, std::ostream& out, std::ost
   http::JsonLog log(err);
   try {
     World world = load_world(a.world);
-    const SimulatedRobotOptions options;
+    SimulatedRobotOptions options;
+    // Its own map from its range sensor, as SLAM gives, unless it has one saved.
+    options.slam = a.client.pixels_only && !a.known_map;
     const Pose2 start = resolve_start(world.map, a.start, options.limits.radius_m);
     SimulatedRobot robot(std::move(world), start, options);
     log.info("sim-robot starting", {{"world", a.world.string()},
                                     {"start", {start.x, start.y, start.theta}},
                                     {"rate", a.client.rate},
+                                    {"pixels_only", a.client.pixels_only},
                                     {"service", a.client.host + ":" + a.client.port}});
     robot::SimRobotClient client(robot, a.client, log);
     client.run();

@@ -4,8 +4,9 @@
 
 namespace vlpg::server::robot {
 
-RemoteRobot::RemoteRobot(RobotLink& link, const OccupancyGrid& fallback_map)
-    : link_(link), fallback_map_(fallback_map) {}
+RemoteRobot::RemoteRobot(RobotLink& link, const OccupancyGrid& fallback_map,
+                         DetectionWorker* detections)
+    : link_(link), fallback_map_(fallback_map), detections_(detections) {}
 
 void RemoteRobot::refresh() {
   snapshot_ = link_.snapshot();
@@ -27,6 +28,15 @@ const OccupancyGrid& RemoteRobot::occupancy() const {
 }
 
 RobotObservation RemoteRobot::observe(std::string_view object_phrase) {
+  if (!detections_ || snapshot_.sends_detections) return reported(object_phrase);
+  if (const std::optional<CameraFrame> frame = latest_frame()) {
+    detections_->offer(*frame, object_phrase);
+  }
+  if (std::optional<RobotObservation> seen = detections_->latest(object_phrase)) return *seen;
+  return {now_s(), state().pose, std::nullopt};
+}
+
+RobotObservation RemoteRobot::reported(std::string_view object_phrase) {
   if (target_ != object_phrase) {
     target_ = std::string(object_phrase);
     target_session_ = snapshot_.session;
@@ -49,10 +59,10 @@ std::optional<CameraFrame> RemoteRobot::latest_frame() const {
     frame.bgr = decode_image({data, f->jpeg.size()});
     frame.sequence = snapshot_.frame_count;
     frame.stamp_s = f->stamp_s;
-    frame.camera_pose = state().pose;
+    frame.camera_pose = f->camera_pose.value_or(state().pose);
     frame_ = std::move(frame);
   } catch (const ImageDecodeError&) {
-    // Keeps the last good frame; the next one may decode.
+    link_.count_undecodable_frame();  // Keeps the last good frame; the next one may decode.
   }
   return frame_;
 }

@@ -7,6 +7,7 @@
 
 #include "core/nav/robot.h"
 #include "server/robot/robot_link.h"
+#include "server/service/detection_worker.h"
 
 namespace vlpg::server::robot {
 
@@ -17,7 +18,10 @@ namespace vlpg::server::robot {
 class RemoteRobot final : public Robot {
  public:
   // 'fallback_map': the map to plan in until the robot sends one; must outlive this.
-  RemoteRobot(RobotLink& link, const OccupancyGrid& fallback_map);
+  // 'detections': the service's detector on the robot's frames, for robots whose hello does not
+  // offer "detections" (null: the robot's reports only); must outlive this.
+  RemoteRobot(RobotLink& link, const OccupancyGrid& fallback_map,
+              DetectionWorker* detections = nullptr);
 
   // Takes the link's latest snapshot. A new session resends the detection target.
   void refresh();
@@ -28,11 +32,14 @@ class RemoteRobot final : public Robot {
   UnicycleState state() const override;
   const OccupancyGrid& occupancy() const override;
   std::uint64_t occupancy_version() const override { return snapshot_.map_version; }
-  // The robot's latest detection report for 'object_phrase'; asks the robot to detect that
-  // phrase (and reports nothing) when its reports are for another.
+  // A robot that sends its own boxes: its latest detection report for 'object_phrase'; asks
+  // the robot to detect that phrase (and reports nothing) when its reports are for another.
+  // Otherwise the newest result of the detection worker, which is offered the newest frame;
+  // neither waits for the detector.
   RobotObservation observe(std::string_view object_phrase) override;
-  // The robot's newest JPEG frame, decoded once (the link carries no camera pose: the odometry
-  // pose of the snapshot stands in). A frame that does not decode leaves the last good one.
+  // The robot's newest JPEG frame, decoded once, with the camera pose the robot sent with it
+  // (else the odometry pose of the snapshot). A frame that does not decode is counted and
+  // leaves the last good one.
   std::optional<CameraFrame> latest_frame() const override;
   void command_velocity(const UnicycleCommand& command) override;
   void navigate_to(const Pose2& goal) override;
@@ -40,8 +47,11 @@ class RemoteRobot final : public Robot {
   void stop() override;
 
  private:
+  RobotObservation reported(std::string_view object_phrase);
+
   RobotLink& link_;
   const OccupancyGrid& fallback_map_;
+  DetectionWorker* detections_;
   RobotSnapshot snapshot_;
   std::uint64_t target_session_ = 0;  // The session 'target_' was sent to.
   std::optional<std::string> target_;

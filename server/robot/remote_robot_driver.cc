@@ -1,12 +1,16 @@
 #include "server/robot/remote_robot_driver.h"
 
-#include "core/perception/image_decode.h"
+#include <utility>
 
 namespace vlpg::server::robot {
 
 RemoteRobotDriver::RemoteRobotDriver(RobotLink& link, const OccupancyGrid& fallback_map,
+                                     std::shared_ptr<DetectionWorker> detections,
                                      std::chrono::milliseconds max_wait)
-    : link_(link), robot_(link, fallback_map), max_wait_(max_wait) {
+    : link_(link),
+      detections_(std::move(detections)),
+      robot_(link, fallback_map, detections_.get()),
+      max_wait_(max_wait) {
   robot_.refresh();
 }
 
@@ -35,14 +39,10 @@ std::optional<cv::Mat> RemoteRobotDriver::take_frame() {
 }
 
 std::optional<cv::Mat> RemoteRobotDriver::latest_frame() {
-  const RobotSnapshot& s = robot_.snapshot();
-  if (!s.frame) return std::nullopt;
-  const auto* data = reinterpret_cast<const unsigned char*>(s.frame->jpeg.data());
-  try {
-    return decode_image({data, s.frame->jpeg.size()});
-  } catch (const ImageDecodeError&) {
-    return std::nullopt;  // Not a camera-sized JPEG after all; the next one may be.
-  }
+  // Decoded once for the detector, the views and the stream alike.
+  const std::optional<CameraFrame> frame = robot_.latest_frame();
+  if (!frame || frame->sequence != robot_.snapshot().frame_count) return std::nullopt;
+  return frame->bgr;
 }
 
 std::optional<Pose2> RemoteRobotDriver::true_pose() const {

@@ -3,6 +3,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <memory>
 
 #include "server/robot/remote_robot.h"
 #include "server/robot/robot_driver.h"
@@ -14,9 +15,11 @@ namespace vlpg::server::robot {
 // message, as a ROS controller runs on its odom topic), so the mission's clock is the robot's.
 class RemoteRobotDriver final : public RobotDriver {
  public:
-  // 'link' and 'fallback_map' must outlive this. 'max_wait': how long one cycle waits for
-  // odometry before it returns without a new state.
+  // 'link' and 'fallback_map' must outlive this. 'detections' (may be null): the service's
+  // detector on the frames of robots that send no boxes. 'max_wait': how long one cycle waits
+  // for odometry before it returns without a new state.
   RemoteRobotDriver(RobotLink& link, const OccupancyGrid& fallback_map,
+                    std::shared_ptr<DetectionWorker> detections = nullptr,
                     std::chrono::milliseconds max_wait = std::chrono::milliseconds(500));
 
   const char* mode() const override { return "remote"; }
@@ -25,7 +28,8 @@ class RemoteRobotDriver final : public RobotDriver {
   std::uint64_t session() const override { return robot_.snapshot().session; }
   bool cycle() override;
   void interrupt() override { link_.interrupt(); }
-  // The robot's newest JPEG frame, decoded; nothing when no new one arrived.
+  // The robot's newest JPEG frame, decoded; nothing when no new one arrived (or it did not
+  // decode).
   std::optional<cv::Mat> take_frame() override;
   std::optional<cv::Mat> latest_frame() override;
   std::optional<Pose2> true_pose() const override;
@@ -33,6 +37,7 @@ class RemoteRobotDriver final : public RobotDriver {
 
  private:
   RobotLink& link_;
+  std::shared_ptr<DetectionWorker> detections_;  // Before robot_, which points to it.
   RemoteRobot robot_;
   std::chrono::milliseconds max_wait_;
   std::uint64_t frames_taken_ = 0;

@@ -21,6 +21,7 @@ std::optional<std::uint64_t> RobotLink::attach(std::shared_ptr<RobotConnection> 
   state_.session += 1;
   state_.name = hello.name;
   state_.capabilities = hello.capabilities;
+  state_.sends_detections = hello.detections;
   state_.odometry.reset();
   state_.detection.reset();
   state_.navigation.reset();
@@ -36,9 +37,31 @@ void RobotLink::detach(const RobotConnection* connection) {
   changed_.notify_all();
 }
 
-void RobotLink::receive(const RobotConnection* connection, RobotMessage message) {
+namespace {
+
+// Whether 'message' is stamped before the last message of its kind in 'state' (the session's).
+bool is_stale(const RobotSnapshot& state, const RobotMessage& message) {
+  if (const auto* o = std::get_if<Odometry>(&message)) {
+    return state.odometry && o->stamp_s < state.odometry->stamp_s;
+  }
+  if (const auto* f = std::get_if<Frame>(&message)) {
+    return state.frame && f->stamp_s < state.frame->stamp_s;
+  }
+  if (const auto* d = std::get_if<DetectionReport>(&message)) {
+    return state.detection && d->stamp_s < state.detection->stamp_s;
+  }
+  return false;
+}
+
+}  // namespace
+
+bool RobotLink::receive(const RobotConnection* connection, RobotMessage message) {
   const std::lock_guard<std::mutex> lock(mutex_);
-  if (connection_.get() != connection) return;
+  if (connection_.get() != connection) return true;
+  if (is_stale(state_, message)) {
+    ++counters_.stale_messages;
+    return false;
+  }
   ++counters_.messages_in;
   std::visit(
       [this](auto&& m) {
@@ -62,11 +85,17 @@ void RobotLink::receive(const RobotConnection* connection, RobotMessage message)
         // A second hello changes nothing: the session refuses it before it gets here.
       },
       std::move(message));
+  return true;
 }
 
 void RobotLink::count_invalid() {
   const std::lock_guard<std::mutex> lock(mutex_);
   ++counters_.invalid_messages;
+}
+
+void RobotLink::count_undecodable_frame() {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  ++counters_.undecodable_frames;
 }
 
 RobotSnapshot RobotLink::snapshot() const {

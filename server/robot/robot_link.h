@@ -28,6 +28,7 @@ struct RobotSnapshot {
   std::uint64_t session = 0;  // 0: no robot connected; increases with every connection.
   std::string name;
   RobotCapabilities capabilities;
+  bool sends_detections = false;  // Hello's "detections": the robot detects, not the service.
   std::optional<Odometry> odometry;
   std::uint64_t odometry_count = 0;  // Odometry messages of all sessions so far.
   std::shared_ptr<const OccupancyGrid> map;
@@ -50,6 +51,10 @@ struct RobotLinkStatus {
   std::uint64_t messages_in = 0;       // Robot -> service messages accepted.
   std::uint64_t invalid_messages = 0;  // ... and refused with an error reply.
   std::uint64_t messages_out = 0;      // Service -> robot messages queued.
+  // Odometry, frames and detection reports stamped before the last one of their kind in the
+  // session: dropped (a robot clock that jumps back must reconnect).
+  std::uint64_t stale_messages = 0;
+  std::uint64_t undecodable_frames = 0;  // JPEG frames the service could not decode.
 };
 
 // WebSocket close code for a second robot while one is connected (4000-4999: application).
@@ -66,9 +71,11 @@ class RobotLink {
                                       const Hello& hello);
   // The session's connection ended (no-op for one that never attached).
   void detach(const RobotConnection* connection);
-  // A message (not hello) from the attached 'connection'; others are ignored.
-  void receive(const RobotConnection* connection, RobotMessage message);
+  // A message (not hello) from the attached 'connection'; others are ignored. Returns false
+  // when it was dropped as stale (stamped before the last one of its kind this session).
+  bool receive(const RobotConnection* connection, RobotMessage message);
   void count_invalid();
+  void count_undecodable_frame();
 
   RobotSnapshot snapshot() const;
   RobotLinkStatus status() const;

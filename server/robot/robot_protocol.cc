@@ -76,24 +76,28 @@ Detection parse_detection(const json& value) {
   return d;
 }
 
-RobotCapabilities parse_capabilities(const json& value) {
+// Fills 'hello''s capabilities and its 'detections' flag.
+void parse_capabilities(const json& value, Hello& hello) {
   if (!value.is_array() || value.empty()) {
-    throw RobotProtocolError("invalid_value", "a non-empty array of \"cmd_vel\", \"goal_pose\"",
+    throw RobotProtocolError("invalid_value",
+                             "a non-empty array of \"cmd_vel\", \"goal_pose\", \"detections\"",
                              "capabilities");
   }
-  RobotCapabilities caps{false, false};
+  RobotCapabilities& caps = hello.capabilities;
+  caps = {false, false};
   for (const json& c : value) {
     const std::string name = http::string_value(c, "capabilities[]");
     if (name == "cmd_vel") {
       caps.cmd_vel = true;
     } else if (name == "goal_pose") {
       caps.goal_pose = true;
+    } else if (name == "detections") {
+      hello.detections = true;
     } else {
       throw RobotProtocolError("invalid_value", "unknown capability \"" + name + "\"",
                                "capabilities");
     }
   }
-  return caps;
 }
 
 Hello parse_hello(const json& body) {
@@ -105,7 +109,7 @@ Hello parse_hello(const json& body) {
   }
   h.protocol = static_cast<int>(
       http::integer(http::required(body, "protocol", ""), "protocol", 1, kProtocolVersion));
-  h.capabilities = parse_capabilities(http::required(body, "capabilities", ""));
+  parse_capabilities(http::required(body, "capabilities", ""), h);
   return h;
 }
 
@@ -140,9 +144,12 @@ DetectionReport parse_detection_report(const json& body) {
 }
 
 Frame parse_frame(const json& body) {
-  http::expect_object(body, "", {"op", "header", "format", "data"});
+  http::expect_object(body, "", {"op", "header", "format", "data", "camera_pose"});
   Frame f;
   f.stamp_s = header_stamp(body);
+  if (const json* pose = http::optional(body, "camera_pose")) {
+    f.camera_pose = read_ros_pose(*pose, "camera_pose");
+  }
   if (http::string_value(http::required(body, "format", ""), "format") != "jpeg") {
     throw RobotProtocolError("invalid_value", "the only format is \"jpeg\"", "format");
   }
@@ -253,6 +260,7 @@ struct RobotJson {
     json caps = json::array();
     if (h.capabilities.cmd_vel) caps.push_back("cmd_vel");
     if (h.capabilities.goal_pose) caps.push_back("goal_pose");
+    if (h.detections) caps.push_back("detections");
     return {{"op", "hello"}, {"name", h.name}, {"protocol", h.protocol}, {"capabilities", caps}};
   }
   json operator()(const Odometry& o) const {
@@ -277,10 +285,12 @@ struct RobotJson {
             {"detection", r.detection ? detection_json(*r.detection) : json()}};
   }
   json operator()(const Frame& f) const {
-    return {{"op", "frame"},
-            {"header", header_json(f.stamp_s)},
-            {"format", "jpeg"},
-            {"data", http::base64_encode(f.jpeg)}};
+    json j = {{"op", "frame"},
+              {"header", header_json(f.stamp_s)},
+              {"format", "jpeg"},
+              {"data", http::base64_encode(f.jpeg)}};
+    if (f.camera_pose) j["camera_pose"] = ros_pose_json(*f.camera_pose);
+    return j;
   }
   json operator()(const NavigationFeedback& n) const {
     if (n.status == NavigationStatus::kActive) {

@@ -43,10 +43,14 @@ class RobotProtocolError : public std::runtime_error {
 };
 
 // Robot -> service.
-struct Hello {  // {"op": "hello", "name", "protocol", "capabilities": ["cmd_vel", "goal_pose"]}
+// {"op": "hello", "name", "protocol", "capabilities": ["cmd_vel", "goal_pose", "detections"]}
+struct Hello {
   std::string name;
   int protocol = kProtocolVersion;
   RobotCapabilities capabilities;
+  // "detections": the robot runs its own detector and sends "detection" reports for the phrase
+  // the service asks for; without it the service detects in the robot's frames.
+  bool detections = false;
 };
 struct Odometry {  // {"op": "odometry", "header", "pose", "twist", "ground_truth"?}
   double stamp_s = 0.0;
@@ -63,9 +67,12 @@ struct DetectionReport {  // {"op": "detection", "header", "object", "camera_pos
   Pose2 camera_pose;
   std::optional<Detection> detection;  // null: the object is not in this frame.
 };
-struct Frame {  // {"op": "frame", "header", "format": "jpeg", "data": base64}
+struct Frame {  // {"op": "frame", "header", "format": "jpeg", "data": base64, "camera_pose"?}
   double stamp_s = 0.0;
   std::string jpeg;  // The JPEG bytes.
+  // The robot's estimate of the camera pose at capture, map frame; absent: the service takes
+  // the pose of the odometry it holds when it reads the frame.
+  std::optional<Pose2> camera_pose;
 };
 struct NavigationFeedback {  // {"op": "navigate_feedback" | "navigate_result", "goal_id", ...}
   std::uint64_t goal_id = 0;

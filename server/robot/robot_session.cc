@@ -14,6 +14,13 @@ constexpr std::size_t kCmdVelSlot = 0;  // The one latest-only slot.
 
 std::string error_text(const LinkError& error) { return to_json(ServiceMessage{error}).dump(); }
 
+const char* message_op(const RobotMessage& message) {
+  if (std::holds_alternative<Odometry>(message)) return "odometry";
+  if (std::holds_alternative<Frame>(message)) return "frame";
+  if (std::holds_alternative<DetectionReport>(message)) return "detection";
+  return "other";
+}
+
 }  // namespace
 
 RobotSession::RobotSession(net::ip::tcp::socket&& socket, RobotLink& link, http::JsonLog& log,
@@ -43,7 +50,16 @@ void RobotSession::on_text(std::string text) {
     return close_with(LinkError{"hello_first", "the first message must be hello", "op"},
                       kCloseProtocolError, "the first message must be hello");
   }
-  link_.receive(this, std::move(message));
+  const char* const op = message_op(message);
+  if (!link_.receive(this, std::move(message))) {
+    // Logged at the 1st, 2nd, 4th, 8th ... of a session: a robot whose clock went back sends
+    // nothing but stale messages, and one line each would flood the log.
+    ++stale_;
+    if ((stale_ & (stale_ - 1)) == 0) {
+      log_.warn("a robot message stamped before the last of its kind was dropped",
+                {{"op", op}, {"session", *session_}, {"stale_messages", stale_}});
+    }
+  }
 }
 
 void RobotSession::on_binary(std::string) {
@@ -73,7 +89,8 @@ void RobotSession::greet(const Hello& hello) {
                                 {"session", *session_},
                                 {"peer", connection_.peer()},
                                 {"cmd_vel", hello.capabilities.cmd_vel},
-                                {"goal_pose", hello.capabilities.goal_pose}});
+                                {"goal_pose", hello.capabilities.goal_pose},
+                                {"detections", hello.detections}});
   on_send(to_json(ServiceMessage{Welcome{*session_, 0.1}}).dump(), false);
 }
 

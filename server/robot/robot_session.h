@@ -62,6 +62,7 @@ class RobotSession : public RobotConnection,
   http::JsonLog& log_;
   http::WsConnection connection_;
   std::optional<std::uint64_t> session_;  // Set by hello.
+  std::uint64_t stale_ = 0;               // Messages the link dropped as stale.
   bool ended_ = false;
 };
 

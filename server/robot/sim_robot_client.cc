@@ -87,8 +87,8 @@ void SimRobotClient::on_handshake(const LinkPtr& link, beast::error_code ec) {
   link->open = true;
   log_.info("connected",
             {{"host", options_.host}, {"port", options_.port}, {"path", options_.path}});
-  send(Hello{options_.name, kProtocolVersion, robot_.capabilities()}, false);
-  send(MapUpdate{robot_.now_s(), robot_.occupancy()}, false);
+  send(Hello{options_.name, kProtocolVersion, robot_.capabilities(), !options_.pixels_only}, false);
+  send_map();
   do_read(link);
 }
 
@@ -116,6 +116,7 @@ void SimRobotClient::handle(const std::string& text) {
   } else if (std::holds_alternative<Stop>(message)) {
     robot_.stop();
   } else if (const auto* t = std::get_if<DetectTarget>(&message)) {
+    if (options_.pixels_only) return;  // No detector here; the hello said so.
     target_ = t->object;
     log_.info("detecting", {{"object", target_ ? *target_ : "nothing"}});
   } else if (const auto* g = std::get_if<NavigateToPose>(&message)) {
@@ -196,13 +197,21 @@ void SimRobotClient::step() {
     send(DetectionReport{seen.stamp_s, *target_, seen.camera_pose, seen.detection}, true);
   }
   send(Odometry{now, robot_.state(), robot_.true_pose()}, true);
+  if (robot_.occupancy_version() != map_sent_ && now + 1e-9 >= next_map_s_) send_map();
   if (now + 1e-9 >= next_frame_s_) {
     next_frame_s_ = now + options_.frame_period_s;
     std::vector<unsigned char> jpeg;
     cv::imencode(".jpg", robot_.render_frame(), jpeg,
                  {cv::IMWRITE_JPEG_QUALITY, options_.jpeg_quality});
-    send(Frame{now, std::string(jpeg.begin(), jpeg.end())}, true);
+    // The camera pose is the robot's estimate at capture, as a real robot's TF gives it.
+    send(Frame{now, std::string(jpeg.begin(), jpeg.end()), robot_.state().pose}, true);
   }
+}
+
+void SimRobotClient::send_map() {
+  next_map_s_ = robot_.now_s() + options_.map_period_s;
+  map_sent_ = robot_.occupancy_version();
+  send(MapUpdate{robot_.now_s(), robot_.occupancy()}, false);
 }
 
 }  // namespace vlpg::server::robot

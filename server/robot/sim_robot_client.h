@@ -27,7 +27,13 @@ struct SimRobotClientOptions {
   std::string name = "sim-robot";     // Said in hello.
   double rate = 1.0;                  // Simulated seconds per wall second, > 0.
   double frame_period_s = 0.2;        // JPEG frames this often, robot time, s.
-  int jpeg_quality = 70;              // 1..100.
+  // A robot as a real one is (--pixels-only): odometry with its noise, the map its range sensor
+  // builds (the robot is made with SimulatedRobotOptions::slam), JPEG frames and cmd_vel; no
+  // detections (its hello offers none, so the service detects in its frames). The true pose
+  // still goes out as odometry's "ground_truth", which only the service's scorer reads.
+  bool pixels_only = false;
+  double map_period_s = 1.0;  // A grown map is sent at most this often, robot time, s.
+  int jpeg_quality = 70;      // 1..100.
   // No cmd_vel for this long (robot time) stops the robot: a lost service must not leave it
   // driving (the watchdog every real base has).
   double command_timeout_s = 0.5;
@@ -37,9 +43,9 @@ struct SimRobotClientOptions {
 
 // `vlpg-nav sim-robot`: the simulated robot as a separate process that speaks only the robot
 // link. It steps its unicycle in (rate x) real time, streams odometry (with the ground truth, as
-// a simulator may), its detections of the phrase the service asks for and JPEG frames, obeys
-// cmd_vel and stop, and reconnects whenever the link drops. One thread; run() returns on
-// SIGINT or SIGTERM.
+// a simulator may), its detections of the phrase the service asks for (not with pixels_only),
+// its map when it grows and JPEG frames with the camera pose, obeys cmd_vel and stop, and
+// reconnects whenever the link drops. One thread; run() returns on SIGINT or SIGTERM.
 class SimRobotClient {
  public:
   SimRobotClient(SimulatedRobot& robot, SimRobotClientOptions options, http::JsonLog& log);
@@ -70,6 +76,7 @@ class SimRobotClient {
   void lost(const LinkPtr& link, const std::string& why, boost::beast::error_code ec);
   void schedule_step();
   void step();
+  void send_map();  // The robot's map now; the next one no sooner than map_period_s.
   void shut_down();
 
   SimulatedRobot& robot_;
@@ -85,6 +92,8 @@ class SimRobotClient {
   std::optional<std::string> target_;
   double last_command_s_ = -1e9;
   double next_frame_s_ = 0.0;
+  double next_map_s_ = 0.0;
+  std::uint64_t map_sent_ = 0;  // The occupancy_version() last sent.
   std::uint64_t dropped_ = 0;
   std::chrono::steady_clock::time_point next_step_;
 };

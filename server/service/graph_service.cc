@@ -229,15 +229,52 @@ InsertResult GraphService::insert_node(const NodeInput& input,
   }
   next_id_ = id + 1;
   result.id = id;
-  if (const std::optional<Node> from = odometry_from ? live_node(*odometry_from) : std::nullopt) {
-    const Edge edge{from->id, id, from->pose.inverse().compose(input.pose)};
-    store().insert_edge(graph_id_, edge);
-    const std::unique_lock lock(graph_mutex_);
-    graph_->add_edge(edge);
-  }
+  link_odometry(odometry_from, id, input.pose);
   publish(
       {{"op", "insert"}, {"id", id}, {"pose", pose_json(input.pose)}, {"stamp", input.stamp_s}});
   return result;
+}
+
+void GraphService::link_odometry(std::optional<NodeId> from_id, NodeId to, const Pose2& pose) {
+  const std::optional<Node> from = from_id ? live_node(*from_id) : std::nullopt;
+  if (!from) return;
+  const Edge edge{from->id, to, from->pose.inverse().compose(pose)};
+  store().insert_edge(graph_id_, edge);
+  const std::unique_lock lock(graph_mutex_);
+  graph_->add_edge(edge);
+}
+
+GraphService::ViewResult GraphService::insert_view(const NodeInput& input,
+                                                   std::optional<NodeId> odometry_from) {
+  const std::lock_guard write(store_mutex_);
+  ViewResult view;
+  {
+    const std::shared_lock lock(graph_mutex_);
+    view.insert = graph_->test_novelty(input);  // Validates; throws GraphError.
+    view.retired = stale_views(*graph_, input, stale_views_);
+  }
+  if (!view.insert.inserted() && view.retired.empty()) return view;
+  if (!view.insert.inserted()) view.insert.decision = InsertDecision::kInsertedNovelView;
+  const NodeId id = allocate_node_id();
+  const Node node{id, input.stamp_s, input.pose};
+  store().insert_replacing(graph_id_, node, input.embedding, view.retired);
+  {
+    const std::unique_lock lock(graph_mutex_);
+    graph_->add_node(input, id);
+    for (const NodeId stale : view.retired) graph_->remove_node(stale);
+    ++revision_;
+    size_ = graph_->size();
+  }
+  next_id_ = id + 1;
+  view.insert.id = id;
+  // The chain goes on from the robot's previous view, unless that was one of the stale ones.
+  link_odometry(odometry_from, id, input.pose);
+  publish(
+      {{"op", "insert"}, {"id", id}, {"pose", pose_json(input.pose)}, {"stamp", input.stamp_s}});
+  for (const NodeId stale : view.retired) {
+    publish({{"op", "retire"}, {"id", stale}, {"replaced_by", id}});
+  }
+  return view;
 }
 
 void GraphService::update_poses(std::span<const std::pair<NodeId, Pose2>> poses) {

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "core/graph/pose_graph.h"
+#include "core/graph/stale_views.h"
 #include "core/graph/viewpoint_query.h"
 #include "core/map/occupancy_grid.h"
 #include "core/perception/detector.h"
@@ -92,6 +93,18 @@ class GraphService {
   // the write fails (nothing changes, or the node without its edge when only that fails).
   InsertResult insert_node(const NodeInput& input,
                            std::optional<NodeId> odometry_from = std::nullopt);
+  // A robot's view during an activity (ViewSink): as insert_node(), and graph upkeep first: the
+  // live nodes 'input' shows to be stale (stale_views(): same place, scene changed) are retired,
+  // marked replaced by the view, which is then kept even when eq. 2 calls it redundant (the
+  // nodes it resembled may be the stale ones). Same errors as insert_node(); nothing changes
+  // when the write fails.
+  struct ViewResult {
+    InsertResult insert;
+    std::vector<NodeId> retired;  // Ascending.
+  };
+  ViewResult insert_view(const NodeInput& input, std::optional<NodeId> odometry_from);
+  const StaleViewOptions& stale_view_options() const { return stale_views_; }
+
   // All-or-nothing pose update. Throws GraphError kUnknownNode / kNonFinitePose /
   // kDuplicateNode (an id listed twice) before writing, DbError when the write fails.
   void update_poses(std::span<const std::pair<NodeId, Pose2>> poses);
@@ -130,6 +143,8 @@ class GraphService {
   void refuse_other_encoders_graph();
   NodeId allocate_node_id();  // Under store_mutex_: an id neither live nor a retired row.
   void publish(const nlohmann::json& change);  // Under store_mutex_, after a change.
+  // Under store_mutex_: the odometry edge from live node 'from' to the new node 'to' at 'pose'.
+  void link_odometry(std::optional<NodeId> from, NodeId to, const Pose2& pose);
   std::optional<Node> live_node(NodeId id) const;
 
   std::shared_ptr<http::StreamHub> hub_;
@@ -140,6 +155,7 @@ class GraphService {
   std::string encoder_id_;
   std::vector<float> other_prompt_;  // "A photo of something else".
   ViewpointQueryOptions query_options_;
+  StaleViewOptions stale_views_;
   std::string site_name_;
   SiteId site_;
   GraphId graph_id_;

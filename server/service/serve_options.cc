@@ -211,6 +211,8 @@ std::vector<Setting> settings() {
       integer("clip_threads", &O::clip_threads, "perception=clip: threads of one forward pass"),
       integer("clip_text_heads", &O::clip_text_heads,
               "perception=clip: text attention heads; 0 infers width / 64 as openai/CLIP does"),
+      real("detection_rate_hz", &O::detection_rate_hz,
+           "detections per robot second of a remote robot's frames at most; 0: detector's pace"),
       text("robot", &O::robot,
            "sim: the in-process simulated robot; remote: a robot connects at /api/v1/robot; "
            "ros2: a ROS 2 robot through foxglove_bridge at ros2_bridge"),
@@ -365,6 +367,9 @@ void ServeOptions::validate() const {
   }
   if (clip_threads < 1 || clip_threads > 64) reject("clip_threads", "must be in [1, 64]");
   if (clip_text_heads < 0 || clip_text_heads > 64) reject("clip_text_heads", "must be in [0, 64]");
+  if (!(detection_rate_hz >= 0.0 && detection_rate_hz <= 1000.0)) {
+    reject("detection_rate_hz", "must be in [0, 1000]");
+  }
   if (robot != "sim" && robot != "remote" && robot != "ros2") {
     reject("robot", "must be sim, remote or ros2, got '" + robot + "'");
   }

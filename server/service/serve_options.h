@@ -65,6 +65,9 @@ struct ServeOptions {
   std::filesystem::path clip_vocab;    // perception=clip: BPE merges list; empty: shipped.
   int clip_threads = 1;                // encoder=clip: threads of one forward pass, 1..64.
   int clip_text_heads = 0;  // encoder=clip: text attention heads; 0: width / 64 (openai's rule).
+  // Detections of a remote or ROS 2 robot's frames per second of robot time at most, >= 0;
+  // 0: as fast as the detector goes (perception=clip; docs/robot_link.md).
+  double detection_rate_hz = 0.0;
   // "sim": the in-process simulated robot; "remote": the robot link; "ros2": a ROS 2 robot
   // through foxglove_bridge at ros2_bridge (docs/ros2.md).
   std::string robot = "sim";

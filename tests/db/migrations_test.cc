@@ -26,7 +26,7 @@ int table_count(Database& db) {
 TEST(MigrationsTest, VersionsAreOrderedWithoutGaps) {
   int expected = 1;
   for (const Migration& step : migrations()) EXPECT_EQ(step.version, expected++);
-  EXPECT_EQ(latest_schema_version(), 3);
+  EXPECT_EQ(latest_schema_version(), 4);
 }
 
 TEST(MigrationsTest, FreshOpenMigratesToTheLatestVersion) {
@@ -34,7 +34,7 @@ TEST(MigrationsTest, FreshOpenMigratesToTheLatestVersion) {
   const auto path = dir.file("nested/folder/vlpg.db");
   { GraphStore::open(path, testing::quiet()); }
   Database db(path, quiet_writer());
-  EXPECT_EQ(schema_version(db), 3);
+  EXPECT_EQ(schema_version(db), 4);
   for (const char* table :
        {"sites", "encoders", "graphs", "nodes", "edges", "maps", "missions", "mission_events"}) {
     Statement query = db.prepare("SELECT 1 FROM sqlite_master WHERE type = 'table' AND name = ?1");
@@ -60,7 +60,7 @@ TEST(MigrationsTest, AVersionOneFileGainsTheMissionTablesAndKeepsItsGraph) {
   }
   { GraphStore::open(path, testing::quiet()); }
   Database db(path, quiet_writer());
-  EXPECT_EQ(schema_version(db), 3);
+  EXPECT_EQ(schema_version(db), 4);
   Statement missions = db.prepare("SELECT 1 FROM sqlite_master WHERE name = 'missions'");
   EXPECT_TRUE(missions.step());
   Statement sites = db.prepare("SELECT COUNT(*) FROM sites WHERE name = 'home'");
@@ -85,11 +85,11 @@ TEST(MigrationsTest, ReopenIsIdempotent) {
   {
     Database db(path, quiet_writer());
     migrate(db);  // Directly, too: nothing pending, nothing done.
-    EXPECT_EQ(schema_version(db), 3);
+    EXPECT_EQ(schema_version(db), 4);
     EXPECT_EQ(table_count(db), tables_after_first);
     Statement rows = db.prepare("SELECT COUNT(*) FROM schema_version");
     rows.step();
-    EXPECT_EQ(rows.column_int64(0), 3);
+    EXPECT_EQ(rows.column_int64(0), 4);
   }
   GraphStore store = GraphStore::open(path, testing::quiet());
   EXPECT_EQ(store.ensure_site("home").value, 1) << "data survived the reopen";

@@ -7,9 +7,9 @@
 
 namespace vlpg::server::robot::ros2 {
 
-Ros2Robot::Ros2Robot(Ros2Link& link, const OccupancyGrid& fallback_map, const Detector* detector,
+Ros2Robot::Ros2Robot(Ros2Link& link, const OccupancyGrid& fallback_map, DetectionWorker* detections,
                      const Ros2Options& options)
-    : link_(link), fallback_map_(fallback_map), detector_(detector), options_(options) {}
+    : link_(link), fallback_map_(fallback_map), detections_(detections), options_(options) {}
 
 void Ros2Robot::refresh() {
   snapshot_ = link_.snapshot();
@@ -70,14 +70,12 @@ RobotObservation Ros2Robot::observe(std::string_view object_phrase) {
     }
     return {now_s(), state().pose, std::nullopt};
   }
-  const std::optional<CameraFrame> frame = latest_frame();
-  if (!frame || !detector_) return {now_s(), state().pose, std::nullopt};
-  if (frame->sequence != detected_frame_ || object_phrase != detected_phrase_) {
-    detected_frame_ = frame->sequence;
-    detected_phrase_ = std::string(object_phrase);
-    detected_ = detector_->detect(frame->bgr, object_phrase);
+  if (!detections_) return {now_s(), state().pose, std::nullopt};
+  if (const std::optional<CameraFrame> frame = latest_frame()) {
+    detections_->offer(*frame, object_phrase);
   }
-  return {frame->stamp_s, frame->camera_pose, detected_};
+  if (std::optional<RobotObservation> seen = detections_->latest(object_phrase)) return *seen;
+  return {now_s(), state().pose, std::nullopt};
 }
 
 void Ros2Robot::command_velocity(const UnicycleCommand& command) {

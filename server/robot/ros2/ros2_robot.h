@@ -7,22 +7,23 @@
 
 #include "core/nav/robot.h"
 #include "core/perception/camera_frame.h"
-#include "core/perception/detector.h"
 #include "server/robot/ros2/ros2_link.h"
+#include "server/service/detection_worker.h"
 
 namespace vlpg::server::robot::ros2 {
 
 // A ROS 2 robot behind foxglove_bridge as the core Robot. As RemoteRobot, the mission worker
 // calls refresh() once per control cycle and every call between sees that snapshot. Robot time
-// is the stamps of its odometry. A ROS robot sends no boxes: observe() runs the service's
-// Detector on the newest camera frame, or, with a detections topic, reads what a node on the
-// robot found. goal_pose robots get /goal_pose and arrive when they rest within
+// is the stamps of its odometry. A ROS robot sends no boxes: observe() offers the newest camera
+// frame to the service's detection worker and returns its newest result (the detector runs on
+// the worker's thread, never in the control cycle), or, with a detections topic, reads what a
+// node on the robot found. goal_pose robots get /goal_pose and arrive when they rest within
 // goal_tolerance_m of it (a topic has no result to wait for).
 class Ros2Robot final : public Robot {
  public:
-  // 'link', 'fallback_map' (planned in until the robot's /map arrives) and 'detector' (may be
+  // 'link', 'fallback_map' (planned in until the robot's /map arrives) and 'detections' (may be
   // null: no detection without a detections topic) must outlive this.
-  Ros2Robot(Ros2Link& link, const OccupancyGrid& fallback_map, const Detector* detector,
+  Ros2Robot(Ros2Link& link, const OccupancyGrid& fallback_map, DetectionWorker* detections,
             const Ros2Options& options);
 
   void refresh();
@@ -46,18 +47,13 @@ class Ros2Robot final : public Robot {
 
   Ros2Link& link_;
   const OccupancyGrid& fallback_map_;
-  const Detector* detector_;
+  DetectionWorker* detections_;
   const Ros2Options& options_;
   Ros2Snapshot snapshot_;
   RobotCapabilities capabilities_;
   mutable std::optional<CameraFrame> decoded_;  // Of snapshot_.frame_count 'decoded_->sequence'.
   std::uint64_t target_session_ = 0;
   std::optional<std::string> target_;
-  // The detector's answer for (frame, phrase): the controller asks every cycle, frames come
-  // slower.
-  std::uint64_t detected_frame_ = 0;
-  std::string detected_phrase_;
-  std::optional<Detection> detected_;
   std::optional<Pose2> goal_;
   double goal_start_s_ = 0.0;
   NavigationStatus navigation_ = NavigationStatus::kIdle;

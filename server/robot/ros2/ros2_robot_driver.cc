@@ -1,13 +1,16 @@
 #include "server/robot/ros2/ros2_robot_driver.h"
 
+#include <utility>
+
 namespace vlpg::server::robot::ros2 {
 
 Ros2RobotDriver::Ros2RobotDriver(Ros2Link& link, const OccupancyGrid& fallback_map,
-                                 const Detector* detector, const Ros2Options& options,
-                                 std::chrono::milliseconds max_wait)
+                                 std::shared_ptr<DetectionWorker> detections,
+                                 const Ros2Options& options, std::chrono::milliseconds max_wait)
     : link_(link),
-      can_detect_(detector != nullptr || !options.detections_topic.empty()),
-      robot_(link, fallback_map, detector, options),
+      can_detect_(detections != nullptr || !options.detections_topic.empty()),
+      detections_(std::move(detections)),
+      robot_(link, fallback_map, detections_.get(), options),
       max_wait_(max_wait) {
   robot_.refresh();
 }

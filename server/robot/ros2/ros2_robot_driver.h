@@ -3,6 +3,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <memory>
 
 #include "server/robot/robot_driver.h"
 #include "server/robot/ros2/ros2_link.h"
@@ -16,9 +17,10 @@ namespace vlpg::server::robot::ros2 {
 // one running aborts with that reason.
 class Ros2RobotDriver final : public RobotDriver {
  public:
-  // 'link', 'fallback_map', 'detector' (may be null) and 'options' must outlive this.
-  Ros2RobotDriver(Ros2Link& link, const OccupancyGrid& fallback_map, const Detector* detector,
-                  const Ros2Options& options,
+  // 'link', 'fallback_map' and 'options' must outlive this. 'detections' (may be null): the
+  // service's detector on the robot's frames.
+  Ros2RobotDriver(Ros2Link& link, const OccupancyGrid& fallback_map,
+                  std::shared_ptr<DetectionWorker> detections, const Ros2Options& options,
                   std::chrono::milliseconds max_wait = std::chrono::milliseconds(500));
 
   const char* mode() const override { return "ros2"; }
@@ -37,6 +39,7 @@ class Ros2RobotDriver final : public RobotDriver {
  private:
   Ros2Link& link_;
   bool can_detect_;
+  std::shared_ptr<DetectionWorker> detections_;  // Before robot_, which points to it.
   Ros2Robot robot_;
   std::chrono::milliseconds max_wait_;
   std::uint64_t frames_taken_ = 0;

@@ -65,7 +65,7 @@ class RemoteRobotTest : public ::testing::Test {
 
 TEST_F(RemoteRobotTest, SnapshotsAreTheRobotsStateAndClock) {
   RemoteRobot robot(link_, fallback_);
-  ASSERT_EQ(link_.attach(connection_, Hello{"r", 1, {false, true}}), 1u);
+  ASSERT_EQ(link_.attach(connection_, Hello{"r", 1, {false, true}, false}), 1u);
   odometry(4.5, 0.5);
   robot.refresh();
   EXPECT_EQ(robot.now_s(), 4.5);
@@ -83,7 +83,7 @@ TEST_F(RemoteRobotTest, SnapshotsAreTheRobotsStateAndClock) {
 
 TEST_F(RemoteRobotTest, ObserveAsksForThePhraseAndReportsOnlyItsDetections) {
   RemoteRobot robot(link_, fallback_);
-  link_.attach(connection_, Hello{"r", 1, {false, true}});
+  link_.attach(connection_, Hello{"r", 1, {false, true}, false});
   odometry(1.0, 0.0);
   robot.refresh();
   EXPECT_FALSE(robot.observe("stove").detection);
@@ -103,14 +103,14 @@ TEST_F(RemoteRobotTest, ObserveAsksForThePhraseAndReportsOnlyItsDetections) {
   // The robot reconnects: it is told the phrase again.
   link_.detach(connection_.get());
   auto again = std::make_shared<RecordingConnection>();
-  ASSERT_EQ(link_.attach(again, Hello{"r", 1, {false, true}}), 2u);
+  ASSERT_EQ(link_.attach(again, Hello{"r", 1, {false, true}, false}), 2u);
   robot.refresh();
   EXPECT_EQ(again->last(), (json{{"op", "detect"}, {"object", "stove"}}));
 }
 
 TEST_F(RemoteRobotTest, CommandsGoalsAndOneStop) {
   RemoteRobot robot(link_, fallback_);
-  link_.attach(connection_, Hello{"r", 1, {true, true}});
+  link_.attach(connection_, Hello{"r", 1, {true, true}, false});
   robot.refresh();
   connection_->clear();
   robot.command_velocity({0.2, 0.1});
@@ -132,13 +132,13 @@ TEST_F(RemoteRobotTest, CommandsGoalsAndOneStop) {
 
 TEST_F(RemoteRobotTest, OneRobotAtATimeAndDisconnectsEndTheWait) {
   auto other = std::make_shared<RecordingConnection>();
-  EXPECT_EQ(link_.attach(connection_, Hello{"a", 1, {false, true}}), 1u);
-  EXPECT_FALSE(link_.attach(other, Hello{"b", 1, {false, true}}));
+  EXPECT_EQ(link_.attach(connection_, Hello{"a", 1, {false, true}, false}), 1u);
+  EXPECT_FALSE(link_.attach(other, Hello{"b", 1, {false, true}, false}));
   link_.receive(other.get(), Odometry{});  // Not the attached robot's: ignored.
   EXPECT_EQ(link_.snapshot().odometry_count, 0u);
   EXPECT_EQ(link_.status().rejected, 1u);
 
-  RemoteRobotDriver driver(link_, fallback_, std::chrono::seconds(20));
+  RemoteRobotDriver driver(link_, fallback_, nullptr, std::chrono::seconds(20));
   EXPECT_EQ(driver.unavailable_reason(), "the robot has sent no odometry yet");
   odometry(1.0, 0.0);
   EXPECT_FALSE(driver.unavailable_reason());
@@ -156,7 +156,7 @@ TEST_F(RemoteRobotTest, OneRobotAtATimeAndDisconnectsEndTheWait) {
   EXPECT_EQ(driver.unavailable_reason(), "no robot connected");
   EXPECT_EQ(driver.session(), 0u);
   // With no robot at all, a cycle waits its max_wait (the worker does not spin).
-  RemoteRobotDriver idle(link_, fallback_, std::chrono::milliseconds(200));
+  RemoteRobotDriver idle(link_, fallback_, nullptr, std::chrono::milliseconds(200));
   const auto idle_start = std::chrono::steady_clock::now();
   EXPECT_FALSE(idle.cycle());
   EXPECT_GE(std::chrono::steady_clock::now() - idle_start, std::chrono::milliseconds(190));
@@ -164,13 +164,13 @@ TEST_F(RemoteRobotTest, OneRobotAtATimeAndDisconnectsEndTheWait) {
 
 TEST_F(RemoteRobotTest, LatestFrameDecodesTheNewestJpegOnceAndKeepsItThroughBadOnes) {
   RemoteRobot robot(link_, fallback_);
-  ASSERT_EQ(link_.attach(connection_, Hello{"r", 1, {false, true}}), 1u);
+  ASSERT_EQ(link_.attach(connection_, Hello{"r", 1, {false, true}, false}), 1u);
   odometry(1.0, 0.5);
   robot.refresh();
   EXPECT_FALSE(robot.latest_frame().has_value());  // No frame yet.
   std::vector<unsigned char> jpeg;
   ASSERT_TRUE(cv::imencode(".jpg", cv::Mat(48, 64, CV_8UC3, cv::Scalar(10, 200, 30)), jpeg));
-  link_.receive(connection_.get(), Frame{0.9, std::string(jpeg.begin(), jpeg.end())});
+  link_.receive(connection_.get(), Frame{0.9, std::string(jpeg.begin(), jpeg.end()), std::nullopt});
   robot.refresh();
   const std::optional<CameraFrame> frame = robot.latest_frame();
   ASSERT_TRUE(frame.has_value());
@@ -180,12 +180,100 @@ TEST_F(RemoteRobotTest, LatestFrameDecodesTheNewestJpegOnceAndKeepsItThroughBadO
   EXPECT_EQ(frame->stamp_s, 0.9);
   EXPECT_EQ(frame->camera_pose.x, 0.5);  // The snapshot's odometry pose.
   EXPECT_EQ(frame->privileged, nullptr);
-  link_.receive(connection_.get(), Frame{1.1, "not a jpeg"});
+  link_.receive(connection_.get(), Frame{1.1, "not a jpeg", std::nullopt});
   robot.refresh();
   const std::optional<CameraFrame> kept = robot.latest_frame();
   ASSERT_TRUE(kept.has_value());
   EXPECT_EQ(kept->sequence, frame->sequence);
   EXPECT_EQ(kept->stamp_s, 0.9);
+}
+
+// Boxes of 'label' with the frame's green value / 255 as score (a stand-in for CLIP's).
+class GreenDetector final : public Detector {
+ public:
+  std::optional<Detection> detect(const cv::Mat& frame, std::string_view phrase) const override {
+    Detection d;
+    d.label = std::string(phrase);
+    d.score = frame.at<cv::Vec3b>(0, 0)[1] / 255.0;
+    return d;
+  }
+};
+
+std::string jpeg_of(int green) {
+  std::vector<unsigned char> jpeg;
+  cv::imencode(".jpg", cv::Mat(48, 64, CV_8UC3, cv::Scalar(0, green, 0)), jpeg);
+  return std::string(jpeg.begin(), jpeg.end());
+}
+
+TEST_F(RemoteRobotTest, APixelsOnlyRobotsFramesAreDetectedByTheServiceWithTheirPoseAtCapture) {
+  DetectionWorker worker(std::make_shared<GreenDetector>(), {});
+  RemoteRobot robot(link_, fallback_, &worker);
+  ASSERT_EQ(link_.attach(connection_, Hello{"r", 1, {false, true}, false}), 1u);
+  odometry(1.0, 0.5);
+  link_.receive(connection_.get(), Frame{0.95, jpeg_of(200), Pose2{0.4, 0.1, 0.2}});
+  odometry(1.1, 0.6);  // The robot moved on since the frame.
+  robot.refresh();
+  RobotObservation seen = robot.observe("stove");
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+  while (!seen.detection && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    seen = robot.observe("stove");
+  }
+  ASSERT_TRUE(seen.detection);
+  EXPECT_NEAR(seen.detection->score, 200 / 255.0, 0.02);
+  EXPECT_EQ(seen.detection->label, "stove");
+  EXPECT_DOUBLE_EQ(seen.stamp_s, 0.95);       // The frame's stamp and pose at capture ...
+  EXPECT_DOUBLE_EQ(seen.camera_pose.x, 0.4);  // ... not the odometry's now.
+  for (const std::string& op : connection_->ops()) EXPECT_NE(op, "detect") << "no boxes asked for";
+  EXPECT_EQ(worker.stats().detected, 1u);
+}
+
+TEST_F(RemoteRobotTest, ARobotThatSendsItsOwnBoxesKeepsThatPath) {
+  DetectionWorker worker(std::make_shared<GreenDetector>(), {});
+  RemoteRobot robot(link_, fallback_, &worker);
+  ASSERT_EQ(link_.attach(connection_, Hello{"r", 1, {false, true}, true}), 1u);
+  odometry(1.0, 0.5);
+  link_.receive(connection_.get(), Frame{0.95, jpeg_of(200), std::nullopt});
+  robot.refresh();
+  EXPECT_FALSE(robot.observe("stove").detection);
+  EXPECT_EQ(connection_->last()["op"], "detect");
+  Detection box;
+  box.score = 0.7;
+  link_.receive(connection_.get(), DetectionReport{1.05, "stove", Pose2{1, 2, 0}, box});
+  robot.refresh();
+  const RobotObservation seen = robot.observe("stove");
+  ASSERT_TRUE(seen.detection);
+  EXPECT_DOUBLE_EQ(seen.detection->score, 0.7);
+  EXPECT_EQ(worker.stats().offered, 0u);
+}
+
+TEST_F(RemoteRobotTest, StaleStampsAreDroppedAndUndecodableFramesCounted) {
+  RemoteRobot robot(link_, fallback_);
+  ASSERT_EQ(link_.attach(connection_, Hello{"r", 1, {false, true}, false}), 1u);
+  odometry(2.0, 0.5);
+  EXPECT_FALSE(
+      link_.receive(connection_.get(), Odometry{1.5, {{9.0, 0.0, 0.0}, 0.0, 0.0}, std::nullopt}));
+  robot.refresh();
+  EXPECT_DOUBLE_EQ(robot.state().pose.x, 0.5) << "the stale odometry changed nothing";
+  EXPECT_DOUBLE_EQ(robot.now_s(), 2.0);
+  EXPECT_TRUE(link_.receive(connection_.get(), Frame{2.0, jpeg_of(10), std::nullopt}));
+  robot.refresh();
+  ASSERT_TRUE(robot.latest_frame());
+  EXPECT_FALSE(link_.receive(connection_.get(), Frame{1.9, jpeg_of(20), std::nullopt}));
+  EXPECT_TRUE(
+      link_.receive(connection_.get(), Frame{2.1, "\xff\xd8\xff not a jpeg", std::nullopt}));
+  robot.refresh();
+  const std::optional<CameraFrame> frame = robot.latest_frame();
+  ASSERT_TRUE(frame);
+  EXPECT_DOUBLE_EQ(frame->stamp_s, 2.0);  // The last good one.
+  const RobotLinkStatus status = link_.status();
+  EXPECT_EQ(status.stale_messages, 2u);
+  EXPECT_EQ(status.undecodable_frames, 1u);
+  // A new session is another clock: its first stamps are not stale.
+  link_.detach(connection_.get());
+  ASSERT_EQ(link_.attach(connection_, Hello{"r", 1, {false, true}, false}), 2u);
+  EXPECT_TRUE(
+      link_.receive(connection_.get(), Odometry{0.1, {{1.0, 0.0, 0.0}, 0.0, 0.0}, std::nullopt}));
 }
 
 }  // namespace

@@ -33,7 +33,7 @@ std::string error_field(const std::string& text) {
 }
 
 TEST(RobotProtocolTest, EveryRobotMessageRoundTrips) {
-  const Hello h = round_trip_robot<Hello>(Hello{"base-1", 1, {true, true}});
+  const Hello h = round_trip_robot<Hello>(Hello{"base-1", 1, {true, true}, false});
   EXPECT_EQ(h.name, "base-1");
   EXPECT_TRUE(h.capabilities.cmd_vel && h.capabilities.goal_pose);
 
@@ -61,8 +61,10 @@ TEST(RobotProtocolTest, EveryRobotMessageRoundTrips) {
   EXPECT_FALSE(
       round_trip_robot<DetectionReport>(DetectionReport{2.5, "tv", {}, std::nullopt}).detection);
 
-  EXPECT_EQ(round_trip_robot<Frame>(Frame{3.0, std::string("\xff\xd8\xff\xe0 jpeg", 9)}).jpeg,
-            std::string("\xff\xd8\xff\xe0 jpeg", 9));
+  EXPECT_EQ(
+      round_trip_robot<Frame>(Frame{3.0, std::string("\xff\xd8\xff\xe0 jpeg", 9), std::nullopt})
+          .jpeg,
+      std::string("\xff\xd8\xff\xe0 jpeg", 9));
   EXPECT_EQ(
       round_trip_robot<NavigationFeedback>(NavigationFeedback{7, NavigationStatus::kSucceeded, 0.0})
           .status,
@@ -112,7 +114,7 @@ TEST(RobotProtocolTest, BadMessagesNameTheField) {
   bad = o;
   bad["pose"]["orientation"] = {{"x", 0}, {"y", 0}, {"z", 0}, {"w", 0}};
   EXPECT_EQ(error_field(bad.dump()), "invalid_value pose.orientation");
-  json hello = to_json(RobotMessage{Hello{"r", 1, {}}});
+  json hello = to_json(RobotMessage{Hello{"r", 1, {}, false}});
   hello["capabilities"] = json::array({"fly"});
   EXPECT_EQ(error_field(hello.dump()), "invalid_value capabilities");
   hello["capabilities"] = json::array();
@@ -125,7 +127,7 @@ TEST(RobotProtocolTest, BadMessagesNameTheField) {
   det["detection"]["u_max"] = 6;
   det["detection"]["score"] = 1.5;
   EXPECT_EQ(error_field(det.dump()), "invalid_value detection.score");
-  json frame = to_json(RobotMessage{Frame{1, "abcd"}});
+  json frame = to_json(RobotMessage{Frame{1, "abcd", std::nullopt}});
   frame["format"] = "png";
   EXPECT_EQ(error_field(frame.dump()), "invalid_value format");
 }

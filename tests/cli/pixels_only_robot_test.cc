@@ -1,0 +1,117 @@
+// The method on a robot with pixels only, as two processes on loopback: `vlpg-nav serve --robot
+// remote --perception clip` (the shipped sim_clip model) and `vlpg-nav sim-robot --pixels-only`
+// (noisy odometry, its own map, JPEG frames, cmd_vel; no boxes, no privileged view). The
+// service detects in the robot's frames on its detection worker; a mission finds an object.
+#include <gtest/gtest.h>
+
+#include <regex>
+#include <thread>
+
+#include "tests/api/api_client.h"
+#include "tests/api/server_process.h"
+
+namespace vlpg::testing {
+namespace {
+
+using nlohmann::json;
+using std::chrono::milliseconds;
+using std::chrono::seconds;
+
+// Flip when POST /api/v1/explorations lands (issue 16, the explorations part): the graph is
+// then explored by the pixels-only robot itself from an empty database. Until then it is
+// explored in-process with CLIP (`vlpg-nav explore --perception clip`) and the robot plans in a
+// saved map of the house (--known-map), as a robot localizing in an earlier SLAM run's map.
+constexpr bool kExplorationsEndpoint = false;
+constexpr double kExploreRobotSeconds = 120.0;
+// With the shipped model (under-trained, docs/sim_clip_model.md) "coffee table" is found after
+// this exploration (tests/server/cli/clip_path_test.cc); "stove" is not yet.
+constexpr char kMission[] = "view the coffee table";
+const std::string kWorld = std::string(VLPG_SOURCE_DIR) + "/server/worlds/two_bedroom_house";
+constexpr double kRobotRate = 2.0;  // Robot seconds per wall second.
+
+// The value of the first sample of 'series' (e.g. vlpg_detections_total{outcome="detected"}).
+double metric(const std::string& text, const std::string& series) {
+  const std::size_t at = text.find("\n" + series + " ");
+  if (at == std::string::npos) return -1.0;
+  return std::stod(text.substr(at + series.size() + 2));
+}
+
+json wait_for_exploration(ApiClient& client, std::int64_t id, seconds timeout) {
+  const auto deadline = std::chrono::steady_clock::now() + timeout;
+  json e;
+  while (std::chrono::steady_clock::now() < deadline) {
+    e = client.get("/api/v1/explorations/" + std::to_string(id)).json();
+    const std::string state = e.value("state", "");
+    if (state == "succeeded" || state == "aborted" || state == "canceled" || state == "failed") {
+      return e;
+    }
+    std::this_thread::sleep_for(milliseconds(250));
+  }
+  return e;
+}
+
+TEST(PixelsOnlyRobotTest, ServerSideDetectionFindsAnObjectForARobotWithPixelsOnly) {
+  TempDir dir;
+  const std::filesystem::path db = dir.path() / "graph.sqlite";
+  if (!kExplorationsEndpoint) {
+    const int rc =
+        run_program({VLPG_CLI_PATH, "explore", "--world", kWorld, "--db", db.string(),
+                     "--perception", "clip", "--max-time", std::to_string(kExploreRobotSeconds)},
+                    dir.path() / "explore.log");
+    ASSERT_EQ(rc, 0) << "explore failed; see " << (dir.path() / "explore.log");
+  }
+  ServerProcess server({db, {}, {"--robot", "remote", "--perception", "clip"}, {}}, seconds(60));
+  ApiClient client(server.port());
+  const std::size_t nodes_before = client.get("/api/v1/graph").json()["nodes"].get<std::size_t>();
+  if (kExplorationsEndpoint) EXPECT_EQ(nodes_before, 0u) << "an empty database";
+
+  std::vector<std::string> robot_args = {
+      VLPG_CLI_PATH,  "sim-robot",
+      "--connect",    "ws://127.0.0.1:" + std::to_string(server.port()) + "/api/v1/robot",
+      "--world",      kWorld,
+      "--rate",       std::to_string(kRobotRate),
+      "--pixels-only"};
+  if (!kExplorationsEndpoint) robot_args.push_back("--known-map");
+  ChildProcess robot(robot_args, dir.path() / "robot.log");
+  const auto deadline = std::chrono::steady_clock::now() + seconds(20);
+  json status;
+  while (std::chrono::steady_clock::now() < deadline) {
+    status = client.get("/api/v1/robot").json();
+    if (status["connected"].get<bool>() && !status["odometry_age_s"].is_null()) break;
+    std::this_thread::sleep_for(milliseconds(50));
+  }
+  ASSERT_FALSE(status["odometry_age_s"].is_null()) << status.dump() << robot.log_text();
+  const std::vector<json> connected = server.log_lines("robot connected");
+  ASSERT_EQ(connected.size(), 1u);
+  EXPECT_FALSE(connected[0]["detections"].get<bool>()) << "a pixels-only robot sends no boxes";
+
+  if (kExplorationsEndpoint) {
+    const ApiResponse started =
+        client.post("/api/v1/explorations", json{{"max_robot_time_s", kExploreRobotSeconds}});
+    ASSERT_EQ(started.status, 202u) << started.body;
+    const json done = wait_for_exploration(client, started.json()["id"].get<std::int64_t>(),
+                                           seconds(static_cast<long>(kExploreRobotSeconds)));
+    const std::size_t nodes_added = done["progress"]["nodes_added"].get<std::size_t>();
+    EXPECT_GT(nodes_added, 10u) << done.dump(2);
+    // The graph grew from the robot's frames only (the database was empty).
+    EXPECT_EQ(client.get("/api/v1/graph").json()["nodes"].get<std::size_t>(), nodes_added);
+  }
+
+  const ApiResponse accepted = client.post("/api/v1/missions", json{{"text", kMission}});
+  ASSERT_EQ(accepted.status, 202u) << accepted.body;
+  const json done =
+      wait_for_mission(client, accepted.json()["id"].get<int>(), "succeeded", seconds(120));
+  EXPECT_EQ(done["state"], "succeeded") << done.dump(2) << server.log_text();
+
+  // Every box came from the service's detector on the robot's frames, at the detector's pace.
+  const std::string metrics = client.get("/metrics").body;
+  const double detected = metric(metrics, "vlpg_detections_total{outcome=\"detected\"}");
+  EXPECT_GT(detected, 20.0) << metrics;
+  EXPECT_GT(metric(metrics, "vlpg_detection_rate_hz"), 2.0) << metrics;
+  EXPECT_EQ(metric(metrics, "vlpg_detections_total{outcome=\"failed\"}"), 0.0);
+  EXPECT_EQ(metric(metrics, "vlpg_robot_undecodable_frames_total"), 0.0) << metrics;
+  EXPECT_EQ(robot.stop(SIGTERM), 0) << robot.log_text();
+}
+
+}  // namespace
+}  // namespace vlpg::testing
