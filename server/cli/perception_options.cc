@@ -47,7 +47,7 @@ std::shared_ptr<const ClipEncoder> load_clip(const PerceptionOptions& o) {
     const ClipTokenizer tokenizer = ClipTokenizer::load(clip.vocab);
     try {
       encoder = std::make_shared<const ClipEncoder>(ClipModel::load(clip.weights, clip.model),
-                                                    tokenizer, fnv1a_file_hash(clip.weights));
+                                                    tokenizer, xxh3_file_hash(clip.weights));
     } catch (const std::exception& e) {
       throw UsageError("--clip-weights " + clip.weights.string() + ": " + e.what());
     }

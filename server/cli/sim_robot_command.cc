@@ -22,6 +22,7 @@ struct SimRobotArgs {
 };
 
 constexpr double kPixelsOnlyFramePeriodS = 0.1;  // s: one frame per control period.
+constexpr int kPixelsOnlyJpegQuality = 90;
 
 constexpr char kUsage[] =
     "usage: vlpg-nav sim-robot --connect ws://HOST:PORT/api/v1/robot [options]\n"
@@ -96,6 +97,8 @@ SimRobotArgs parse_args(std::span<const std::string> args) {
   // A detector on the service side gets a frame per control period: 10 Hz is then possible.
   a.client.frame_period_s =
       frame_period_s.value_or(a.client.pixels_only ? kPixelsOnlyFramePeriodS : 0.2);
+  // The service's detector reads these pixels, not only the dashboard: less JPEG loss.
+  if (a.client.pixels_only) a.client.jpeg_quality = kPixelsOnlyJpegQuality;
   return a;
 }
 

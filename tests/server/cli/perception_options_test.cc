@@ -48,6 +48,19 @@ TEST(PerceptionOptionsTest, ClipWithNoFilesLoadsTheShippedModelFromTheSourceTree
   EXPECT_EQ(static_cast<int>(text.size()), clip->dim());
 }
 
+// `vlpg-nav explore --perception clip` named its graphs with the weights' old FNV-1a id while
+// `serve --perception clip` (ClipEncoder's own) used XXH3, so serve refused an explored graph
+// as another encoder's.
+TEST(PerceptionOptionsTest, ClipIsNamedAsTheServiceNamesIt) {
+  PerceptionOptions options;
+  options.kind = "clip";
+  const Perception p = make_perception(options, {});
+  ClipEncoderOptions service;
+  service.weights = clip_weights_or_shipped({});
+  service.vocab = clip_vocab_or_shipped({});
+  EXPECT_EQ(p.encoder->id(), ClipEncoder(service).id());
+}
+
 TEST(PerceptionOptionsTest, AVocabFileThatIsNotTheMergesListNamesTheFile) {
   PerceptionOptions options;
   options.kind = "clip";
