@@ -15,12 +15,13 @@ import shutil
 import subprocess
 import sys
 import time
+import urllib.error
 import urllib.request
 
 SOURCE = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 WORLD = os.path.join(SOURCE, "server/worlds/two_bedroom_house")
 # Hallway poses (x, y, theta): the house's hallway runs east-west at y 5.5-6.9.
-STARTS = ["1.5,6.2,0", "8.0,6.2,3.14"]
+STARTS = ["1.5,6.2,0", "8.0,6.2,3.14"][: int(os.environ.get("VLPG_BENCH_STARTS", "2"))]
 
 
 def request(port, method, path, body=None):
@@ -52,13 +53,15 @@ def mission(cli, db, rate_hz, start, text, robot_rate, out):
                               "--pixels-only", "--known-map"],
                              stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     try:
-        deadline = time.time() + 20
-        while time.time() < deadline:
-            s = request(port, "GET", "/api/v1/robot")
-            if s["connected"] and s["odometry_age_s"] is not None:
+        deadline = time.time() + 60
+        while True:  # 409 robot_unavailable until the robot's first odometry.
+            try:
+                m = request(port, "POST", "/api/v1/missions", {"text": text})
                 break
-            time.sleep(0.1)
-        m = request(port, "POST", "/api/v1/missions", {"text": text})
+            except urllib.error.HTTPError as e:
+                if e.code != 409 or time.time() > deadline:
+                    raise
+                time.sleep(0.2)
         while True:
             m = request(port, "GET", f"/api/v1/missions/{m['id']}")
             if m["state"] in ("succeeded", "aborted", "canceled"):

@@ -23,8 +23,8 @@ TEST(StaleViewsTest, OnlyUnlikeViewsOfTheSamePlaceAndHeadingAreStale) {
   const NodeId turned = g.add_node({0.0, Pose2{1.0, 1.0, 1.0}, a});  // Another heading.
   const NodeId far = g.add_node({0.0, Pose2{1.5, 1.0, 0.0}, a});     // 0.5 m away.
   const NodeId alike = g.add_node({0.0, Pose2{1.1, 1.0, 0.1}, b});   // Same scene as fresh.
-  // 0.9 of 'b', a bit of 'a': cos to b ~0.99 (unchanged), cos to a ~0.44 (changed).
-  const std::vector<float> fresh{0.44f, 0.9f, 0.0f, 0.0f};
+  // Mostly 'b', a bit of 'a': cos to b ~0.95 (unchanged), cos to a ~0.30 (changed).
+  const std::vector<float> fresh{0.3f, 0.95f, 0.0f, 0.0f};
   const std::vector<NodeId> stale =
       stale_views(g, {1.0, Pose2{1.05, 1.0, 0.05}, fresh}, StaleViewOptions{});
   EXPECT_EQ(stale, (std::vector<NodeId>{same}));
