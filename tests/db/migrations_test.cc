@@ -55,6 +55,7 @@ TEST(MigrationsTest, AVersionOneFileGainsTheMissionTablesAndKeepsItsGraph) {
     db.exec(
         "DROP TABLE mission_events; DROP TABLE missions; "
         "ALTER TABLE graphs DROP COLUMN revision; "
+        "ALTER TABLE nodes DROP COLUMN replaced_by; ALTER TABLE nodes DROP COLUMN retired_at; "
         "DELETE FROM schema_version WHERE version >= 2;");
     EXPECT_EQ(schema_version(db), 1);
   }
