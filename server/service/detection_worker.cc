@@ -110,10 +110,12 @@ void DetectionWorker::finish(const Job& job, std::optional<Detection> detection,
   stats_.last_detect_s = detect_s;
   stats_.last_latency_s = seconds_between(job.offered, now);
   if (last_done_ && seconds_between(*last_done_, now) < kRatePauseS) {
+    // The interval is smoothed, not its inverse: bursts of frames would bias a mean of rates.
     const double interval = std::max(1e-6, seconds_between(*last_done_, now));
-    const double rate = 1.0 / interval;
-    stats_.rate_hz =
-        stats_.rate_hz == 0.0 ? rate : stats_.rate_hz + kRateSmoothing * (rate - stats_.rate_hz);
+    mean_interval_s_ = mean_interval_s_ == 0.0
+                           ? interval
+                           : mean_interval_s_ + kRateSmoothing * (interval - mean_interval_s_);
+    stats_.rate_hz = 1.0 / mean_interval_s_;
   }
   last_done_ = now;
   // A result for a phrase no longer asked for is of no use to latest().

@@ -80,6 +80,7 @@ class DetectionWorker {
   std::optional<RobotObservation> result_;
   std::string result_phrase_;
   std::optional<std::chrono::steady_clock::time_point> last_done_;
+  double mean_interval_s_ = 0.0;  // Between completed detections, smoothed; 0: none yet.
   DetectionWorkerStats stats_;
   std::thread thread_;  // Last: starts once everything above exists.
 };
