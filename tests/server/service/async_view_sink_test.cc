@@ -13,7 +13,9 @@
 #include <sstream>
 #include <thread>
 
+#include "core/sim/simulated_robot.h"
 #include "db/graph_store.h"
+#include "server/service/perception_wiring.h"
 #include "tests/db/db_test_util.h"
 
 namespace vlpg::server {
@@ -174,6 +176,19 @@ TEST_F(AsyncViewSinkTest, UnchangedViewsOfThePlaceAreNotRetired) {
   sink.flush();
   EXPECT_EQ(graph_->size(), 1u);
   EXPECT_EQ(sink.stats().inserted, 1u);
+}
+
+TEST_F(AsyncViewSinkTest, TheSimulatedGraphEmbedsASimulatedRobotsFramesFromTheirViews) {
+  SimulatedRobotOptions options;
+  options.frame_pixels = false;
+  SimulatedRobot robot(graph_->world(), Pose2{1.5, 6.2, 0.0}, options);
+  AsyncViewSink sink(*graph_, graph_view_embedding(*graph_, 7), log_);
+  sink.offer(*robot.latest_frame());
+  sink.offer(CameraFrame{});  // No simulated view, no pixels: nothing to embed.
+  sink.flush();
+  EXPECT_EQ(sink.stats().inserted, 1u);
+  EXPECT_EQ(sink.stats().failed, 1u);
+  EXPECT_EQ(graph_->size(), 1u);
 }
 
 }  // namespace
