@@ -44,31 +44,19 @@ double metric(const std::string& text, const std::string& series) {
   return std::stod(text.substr(at + series.size() + 2));
 }
 
-// Polls GET /api/v1/missions/{id} until it ended (any end) or 'timeout' passes.
-json wait_for_end(ApiClient& client, std::int64_t id, seconds timeout) {
+// Polls GET 'path' (a mission or an exploration) until its state is an end or 'timeout' passes.
+json wait_for_end(ApiClient& client, const std::string& path, seconds timeout) {
   const auto deadline = std::chrono::steady_clock::now() + timeout;
   json m;
   while (std::chrono::steady_clock::now() < deadline) {
-    m = client.get("/api/v1/missions/" + std::to_string(id)).json();
+    m = client.get(path).json();
     const std::string state = m.value("state", "");
-    if (state == "succeeded" || state == "aborted" || state == "canceled") return m;
-    std::this_thread::sleep_for(milliseconds(250));
-  }
-  return m;
-}
-
-json wait_for_exploration(ApiClient& client, std::int64_t id, seconds timeout) {
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
-  json e;
-  while (std::chrono::steady_clock::now() < deadline) {
-    e = client.get("/api/v1/explorations/" + std::to_string(id)).json();
-    const std::string state = e.value("state", "");
     if (state == "succeeded" || state == "aborted" || state == "canceled" || state == "failed") {
-      return e;
+      return m;
     }
     std::this_thread::sleep_for(milliseconds(250));
   }
-  return e;
+  return m;
 }
 
 TEST(PixelsOnlyRobotTest, ServerSideDetectionFindsAnObjectForARobotWithPixelsOnly) {
@@ -114,8 +102,8 @@ TEST(PixelsOnlyRobotTest, ServerSideDetectionFindsAnObjectForARobotWithPixelsOnl
     const ApiResponse started =
         client.post("/api/v1/explorations", json{{"max_robot_time_s", kExploreRobotSeconds}});
     ASSERT_EQ(started.status, 202u) << started.body;
-    const json done = wait_for_exploration(client, started.json()["id"].get<std::int64_t>(),
-                                           seconds(static_cast<long>(kExploreRobotSeconds)));
+    const json done = wait_for_end(client, "/api/v1/explorations/" + started.json()["id"].dump(),
+                                   seconds(static_cast<long>(kExploreRobotSeconds)));
     const std::size_t nodes_added = done["progress"]["nodes_added"].get<std::size_t>();
     EXPECT_GT(nodes_added, 10u) << done.dump(2);
     // The graph grew from the robot's frames only (the database was empty).
@@ -124,7 +112,8 @@ TEST(PixelsOnlyRobotTest, ServerSideDetectionFindsAnObjectForARobotWithPixelsOnl
 
   const ApiResponse accepted = client.post("/api/v1/missions", json{{"text", kMission}});
   ASSERT_EQ(accepted.status, 202u) << accepted.body;
-  const json done = wait_for_end(client, accepted.json()["id"].get<int>(), seconds(150));
+  const json done =
+      wait_for_end(client, "/api/v1/missions/" + accepted.json()["id"].dump(), seconds(150));
   // The mission ran on the graph's viewpoints to its end.
   ASSERT_TRUE(done["result"].is_object()) << done.dump(2) << server.log_text();
   EXPECT_GE(done["result"]["clusters_tried"].get<int>(), 1) << done.dump(2);
