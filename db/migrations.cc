@@ -144,11 +144,19 @@ CREATE INDEX mission_events_mission ON mission_events(mission_id, seq);
 CREATE INDEX mission_events_exploration ON mission_events(exploration_id, seq);
 )sql";
 
-constexpr std::array<Migration, 4> kMigrations = {{
+// Schema v5: a node retired because a fresh view of its place no longer matched it keeps the
+// node that replaced it and the stamp of that view (graph upkeep, StaleViewOptions).
+constexpr std::string_view kSchemaV5 = R"sql(
+ALTER TABLE nodes ADD COLUMN replaced_by INTEGER;
+ALTER TABLE nodes ADD COLUMN retired_at REAL;
+)sql";
+
+constexpr std::array<Migration, 5> kMigrations = {{
     {1, "pose graph: sites, encoders, graphs, nodes, edges, maps", kSchemaV1},
     {2, "missions and mission events", kSchemaV2},
     {3, "graph revisions", kSchemaV3},
     {4, "explorations; their events beside the missions'", kSchemaV4},
+    {5, "stale nodes: replaced_by and retired_at", kSchemaV5},
 }};
 
 constexpr std::string_view kCreateVersionTable = R"sql(
