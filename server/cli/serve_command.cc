@@ -87,6 +87,7 @@ MissionServiceOptions mission_options(const ServeOptions& options, const GraphSe
   // streamed frames and the one a mission ends on are rendered apart.
   m.robot.frame_pixels = graph.embeds_images();
   m.sim_rate = options.sim_rate;
+  m.exploration_sim_rate = options.explore_sim_rate;
   m.queue_limit = static_cast<std::size_t>(options.mission_queue_limit);
   m.mission.next_cluster_fallback = options.next_cluster_fallback;
   m.mission.query = graph.query_options();  // As POST /api/v1/viewpoints queries.

@@ -33,6 +33,9 @@ class RobotDriver {
   // next odometry. Returns whether robot() has a new state. interrupt() ends a wait early.
   virtual bool cycle() = 0;
   virtual void interrupt() = 0;
+  // Simulated robots: how many robot seconds cycle() paces to per wall second from now on
+  // (> 0). A real robot's time is the world's: it ignores this.
+  virtual void set_time_scale(double /*robot_seconds_per_wall_second*/) {}
   // A new camera frame to stream (8-bit BGR), if there is one since the last call.
   virtual std::optional<cv::Mat> take_frame() = 0;
   // The newest camera frame whether or not take_frame() returned it already (the frame a

@@ -40,6 +40,8 @@ bool SimRobotDriver::cycle() {
   return true;
 }
 
+void SimRobotDriver::set_time_scale(double sim_rate) { sim_rate_ = validated_rate(sim_rate); }
+
 void SimRobotDriver::interrupt() {
   const std::lock_guard<std::mutex> lock(mutex_);
   interrupted_ = true;

@@ -1,6 +1,7 @@
 #ifndef VLPG_SERVER_ROBOT_SIM_ROBOT_DRIVER_H_
 #define VLPG_SERVER_ROBOT_SIM_ROBOT_DRIVER_H_
 
+#include <atomic>
 #include <chrono>
 #include <condition_variable>
 #include <memory>
@@ -27,13 +28,14 @@ class SimRobotDriver final : public RobotDriver {
   std::uint64_t session() const override { return 1; }
   bool cycle() override;
   void interrupt() override;
+  void set_time_scale(double sim_rate) override;  // Throws std::invalid_argument for <= 0.
   std::optional<cv::Mat> take_frame() override { return robot_.render_frame(); }
   std::optional<cv::Mat> latest_frame() override { return robot_.render_frame(); }
   std::optional<Pose2> true_pose() const override { return robot_.true_pose(); }
 
  private:
   SimulatedRobot robot_;
-  double sim_rate_;
+  std::atomic<double> sim_rate_;
   std::chrono::steady_clock::time_point next_wall_;
   std::mutex mutex_;
   std::condition_variable wake_;

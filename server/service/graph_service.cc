@@ -105,6 +105,7 @@ std::unique_ptr<GraphService> GraphService::open(const ServeOptions& options,
   graph_options.encoder_id = s->encoder_id_;
   graph_options.dim = s->encoder_->dim();
   graph_options.novelty_eps = options.novelty_eps;
+  s->stale_views_.enabled = options.retire_stale_views;
   s->graph_.emplace(s->store().load_graph(s->graph_id_, graph_options));
   for (const Node& n : s->graph_->nodes()) s->next_id_ = std::max(s->next_id_, n.id + 1);
   s->revision_ = static_cast<std::uint64_t>(s->store().revision(s->graph_id_));

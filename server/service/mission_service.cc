@@ -280,6 +280,9 @@ void MissionService::run() {
 }
 
 void MissionService::start_next(const Activity& activity) {
+  // A simulated robot explores fast-forward (the dashboard still shows it live); missions run
+  // at sim_rate. A real robot ignores this.
+  driver_->set_time_scale(activity.exploration ? options_.exploration_sim_rate : options_.sim_rate);
   if (!activity.exploration) {
     start_mission(activity.id, activity.object);
     return;
@@ -318,6 +321,7 @@ void MissionService::step_exploration() {
              {"state", row ? std::string(to_string(row->state)) : std::string("?")},
              {"reason", row ? row->reason : ""}});
   exploring_.reset();
+  driver_->set_time_scale(options_.sim_rate);
   const std::lock_guard<std::mutex> lock(mutex_);
   running_exploration_.reset();
   cancel_running_ = false;

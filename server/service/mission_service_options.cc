@@ -12,6 +12,9 @@ void MissionServiceOptions::validate() const {
                                 std::to_string(value));
   };
   if (!(std::isfinite(sim_rate) && sim_rate > 0.0)) fail("sim_rate", sim_rate, "> 0");
+  if (!(std::isfinite(exploration_sim_rate) && exploration_sim_rate > 0.0)) {
+    fail("exploration_sim_rate", exploration_sim_rate, "> 0");
+  }
   if (!(std::isfinite(frame_period_s) && frame_period_s > 0.0)) {
     fail("frame_period_s", frame_period_s, "> 0");
   }

@@ -11,7 +11,10 @@
 namespace vlpg::server {
 
 struct MissionServiceOptions {
-  double sim_rate = 1.0;        // Simulated seconds per wall second, > 0 (1: real time).
+  double sim_rate = 1.0;  // Simulated seconds per wall second, > 0 (1: real time).
+  // The same while the in-process simulated robot explores, > 0: a first start's exploration
+  // of the house (600-900 s of robot time) is then watched live in about a minute.
+  double exploration_sim_rate = 20.0;
   std::size_t queue_limit = 4;  // Missions that may wait behind the active one; more: 409.
   double frame_period_s = 0.2;  // Camera frames are streamed this often, robot time, s, > 0.
   double node_period_s = 1.0;   // Views offered to the VLPG while a mission runs, s; 0: off.

@@ -197,6 +197,10 @@ std::vector<Setting> settings() {
       real("explore_max_sim_time_s", &O::explore_max_sim_time_s,
            "robot-time cap of that exploration, s"),
       real("sim_rate", &O::sim_rate, "simulated robot seconds per wall second (1: real time)"),
+      real("explore_sim_rate", &O::explore_sim_rate,
+           "the same while the in-process simulated robot explores"),
+      boolean("retire_stale_views", &O::retire_stale_views,
+              "retire stored views of a place that a fresh view shows changed"),
       integer("mission_queue_limit", &O::mission_queue_limit,
               "missions that may wait behind the running one; more get 409"),
       boolean("next_cluster_fallback", &O::next_cluster_fallback,
@@ -361,6 +365,9 @@ void ServeOptions::validate() const {
   if (min_samples < 1) reject("min_samples", "must be >= 1");
   if (!(explore_max_sim_time_s > 0.0)) reject("explore_max_sim_time_s", "must be > 0");
   if (!(sim_rate > 0.0 && sim_rate <= 1000.0)) reject("sim_rate", "must be in (0, 1000]");
+  if (!(explore_sim_rate > 0.0 && explore_sim_rate <= 1000.0)) {
+    reject("explore_sim_rate", "must be in (0, 1000]");
+  }
   if (mission_queue_limit < 0) reject("mission_queue_limit", "must be >= 0");
   if (perception != "sim" && perception != "clip") {
     reject("perception", "must be sim or clip, got '" + perception + "'");

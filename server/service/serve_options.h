@@ -55,8 +55,13 @@ struct ServeOptions {
   int min_samples = 3;                       // DBSCAN min_samples (the point included), >= 1.
   bool explore_on_empty = true;              // Explore the world when the graph is empty.
   double explore_max_sim_time_s = 1800.0;    // Robot-time cap of that exploration, s, > 0.
-  double sim_rate = 1.0;        // Simulated robot seconds per wall second, > 0 (1: real time).
-  int mission_queue_limit = 4;  // Missions that may wait behind the running one, >= 0.
+  double sim_rate = 1.0;           // Simulated robot seconds per wall second, > 0 (1: real time).
+  double explore_sim_rate = 20.0;  // The same while the in-process robot explores, > 0.
+  // Graph upkeep: a fresh view of a place whose stored views no longer match retires them
+  // (StaleViewOptions). Off by default: with the simulated encoder's noise it also retired views
+  // of an unchanged house (72 of 196 in a 60 s exploration).
+  bool retire_stale_views = false;
+  int mission_queue_limit = 4;        // Missions that may wait behind the running one, >= 0.
   bool next_cluster_fallback = true;  // Missions try the next-ranked cluster (ours), or not.
   // "sim": the simulated concept encoder and detector; "clip": CLIP (graph, queries and the
   // simulated robot's detections on its frames). Config key "encoder" is its older name.

@@ -96,7 +96,8 @@ TEST(ExplorationMigrationTest, AVersionThreeFileKeepsItsMissionEventsAndTheirSeq
         "NULL REFERENCES missions(id), stamp REAL NOT NULL, type TEXT NOT NULL, payload TEXT NOT "
         "NULL DEFAULT '{}'); INSERT INTO v3_events SELECT seq, mission_id, stamp, type, payload "
         "FROM mission_events; DROP TABLE mission_events; DROP TABLE explorations; ALTER TABLE "
-        "v3_events RENAME TO mission_events; ALTER TABLE nodes DROP COLUMN replaced_by; ALTER TABLE "
+        "v3_events RENAME TO mission_events; ALTER TABLE nodes DROP COLUMN replaced_by; ALTER "
+        "TABLE "
         "nodes DROP COLUMN retired_at; DELETE FROM schema_version WHERE version >= 4;");
     EXPECT_EQ(schema_version(db), 3);
   }

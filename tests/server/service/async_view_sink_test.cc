@@ -50,6 +50,7 @@ class AsyncViewSinkTest : public ::testing::Test {
     options.db = dir_.file("graph.sqlite");
     options.world = kWorld;
     options.explore_on_empty = false;
+    options.retire_stale_views = true;
     graph_ = GraphService::open(options,
                                 std::make_shared<http::StreamHub>(http::StreamHubOptions{}), log_);
   }
