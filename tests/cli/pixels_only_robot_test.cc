@@ -17,11 +17,11 @@ using nlohmann::json;
 using std::chrono::milliseconds;
 using std::chrono::seconds;
 
-// Flip when POST /api/v1/explorations lands (issue 16, the explorations part): the graph is
-// then explored by the pixels-only robot itself from an empty database. Until then it is
-// explored in-process with CLIP (`vlpg-nav explore --perception clip`) and the robot plans in a
-// saved map of the house (--known-map), as a robot localizing in an earlier SLAM run's map.
-constexpr bool kExplorationsEndpoint = false;
+// True: the pixels-only robot explores from an empty database through POST
+// /api/v1/explorations, mapping with its own range sensor. False (a shorter local variant): the
+// graph is explored in-process with CLIP (`vlpg-nav explore --perception clip`) and the robot
+// plans in a saved map of the house (--known-map), as one localizing in an earlier SLAM map.
+constexpr bool kExplorationsEndpoint = true;
 // Flip once a service mission finds kMission with the shipped model: then it must end
 // "succeeded" with the object in view. Today `serve` aborts "view the coffee table" after all
 // its viewpoints on this graph with the in-process simulated robot too (`--robot sim`), while
@@ -69,7 +69,10 @@ TEST(PixelsOnlyRobotTest, ServerSideDetectionFindsAnObjectForARobotWithPixelsOnl
                     dir.path() / "explore.log");
     ASSERT_EQ(rc, 0) << "explore failed; see " << (dir.path() / "explore.log");
   }
-  ServerProcess server({db, {}, {"--robot", "remote", "--perception", "clip"}, {}}, seconds(60));
+  // No first-start exploration: the test asks for its own, bounded one.
+  ServerProcess server(
+      {db, {}, {"--robot", "remote", "--perception", "clip", "--explore-on-empty", "false"}, {}},
+      seconds(60));
   ApiClient client(server.port());
   const std::size_t nodes_before = client.get("/api/v1/graph").json()["nodes"].get<std::size_t>();
   if (kExplorationsEndpoint) {
