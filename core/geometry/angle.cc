@@ -5,8 +5,6 @@
 namespace vlpg {
 
 double wrap_angle(double angle) {
-  // Most angles are in range already: returned as they are (exact; fmod's path would round).
-  if (angle >= -kPi && angle < kPi) return angle;
   double wrapped = std::fmod(angle + kPi, 2.0 * kPi);
   if (wrapped < 0.0) wrapped += 2.0 * kPi;
   wrapped -= kPi;
