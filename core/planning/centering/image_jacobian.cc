@@ -8,8 +8,8 @@
 namespace vlpg {
 namespace {
 
-// The longest substep between validity checks, s: at |x| = tan(80 deg) the feature moves ~33 w
-// per second, so a feature that leaves the defined region is caught within 10 ms of doing so.
+// The longest RK4 substep, s: at |x| = tan(80 deg) the feature moves ~33 w per second, so
+// 10 ms keeps the step well inside RK4's stability region at the unicycle's yaw rates.
 constexpr double kMaxSubstepS = 0.01;
 // A point closer than this to the image plane (or behind it) has no usable projection, m.
 constexpr double kMinDepthM = 0.05;
@@ -22,28 +22,17 @@ bool is_valid(const PointFeature& f) {
          std::abs(f.x) <= kMaxAbsX;
 }
 
-// The robot's motion over one substep at constant (v, w), as a rigid transform of points from
-// the robot frame at its start to the robot frame at its end: p' = R(-w h) (p - t), with t the
-// arc's chord. A point (a forward, b left) is the feature (x = -b / a, Z = a).
-struct SubstepMotion {
-  double c = 1.0, s = 0.0;    // cos and sin of w h.
-  double ta = 0.0, tb = 0.0;  // The chord in the start frame, m.
-};
+PointFeature axpy(const PointFeature& f, double h, const PointFeature& rate) {
+  return {f.x + h * rate.x, f.depth_m + h * rate.depth_m};
+}
 
-SubstepMotion substep_motion(double v, double w, double h) {
-  const double angle = w * h;
-  SubstepMotion m;
-  m.c = std::cos(angle);
-  m.s = std::sin(angle);
-  if (std::abs(angle) < 1e-6) {
-    // sin(a) / w and (1 - cos(a)) / w to second order in a, exact to ~1e-19 m here.
-    m.ta = v * h * (1.0 - angle * angle / 6.0);
-    m.tb = 0.5 * v * h * angle;
-  } else {
-    m.ta = v / w * m.s;
-    m.tb = v / w * (1.0 - m.c);
-  }
-  return m;
+PointFeature rk4_step(const PointFeature& f, double v, double w, double h) {
+  const PointFeature k1 = point_feature_rate(f, v, w);
+  const PointFeature k2 = point_feature_rate(axpy(f, 0.5 * h, k1), v, w);
+  const PointFeature k3 = point_feature_rate(axpy(f, 0.5 * h, k2), v, w);
+  const PointFeature k4 = point_feature_rate(axpy(f, h, k3), v, w);
+  return {f.x + h / 6.0 * (k1.x + 2.0 * k2.x + 2.0 * k3.x + k4.x),
+          f.depth_m + h / 6.0 * (k1.depth_m + 2.0 * k2.depth_m + 2.0 * k3.depth_m + k4.depth_m)};
 }
 
 }  // namespace
@@ -58,22 +47,13 @@ std::optional<PointFeature> propagate_point_feature(const PointFeature& feature,
                                                     double w_radps, double dt_s) {
   if (!is_valid(feature)) return std::nullopt;
   if (dt_s <= 0.0) return feature;
-  // The rate law above is the motion of a fixed point seen from a moving frame, so at constant
-  // (v, w) it integrates in closed form: the point moves rigidly along the robot's arc. One
-  // transform per substep, checked for validity after each (as a step-wise integrator would).
   const int substeps = std::max(1, static_cast<int>(std::ceil(dt_s / kMaxSubstepS)));
-  const SubstepMotion m = substep_motion(v_mps, w_radps, dt_s / substeps);
-  double a = feature.depth_m;
-  double b = -feature.x * feature.depth_m;
+  const double h = dt_s / substeps;
+  PointFeature f = feature;
   for (int i = 0; i < substeps; ++i) {
-    const double da = a - m.ta;
-    const double db = b - m.tb;
-    a = m.c * da + m.s * db;
-    b = -m.s * da + m.c * db;
-    if (!(a >= kMinDepthM) || !(std::abs(b) <= kMaxAbsX * a)) return std::nullopt;
+    f = rk4_step(f, v_mps, w_radps, h);
+    if (!is_valid(f)) return std::nullopt;
   }
-  const PointFeature f{-b / a, a};
-  if (!is_valid(f)) return std::nullopt;
   return f;
 }
 

@@ -27,10 +27,9 @@ struct PointFeature {
 //   dZ/dt = -v - x Z w.
 PointFeature point_feature_rate(const PointFeature& feature, double v_mps, double w_radps);
 
-// Integrates point_feature_rate for 'dt_s' seconds at constant ('v_mps', 'w_radps'), exactly
-// (the closed form of a fixed point seen from a frame moving on an arc), checked every <= 10 ms.
-// Returns nullopt if the point leaves the region where the projection is defined (comes within 5 cm
-// of the image plane, or more than 80 deg off the optical axis).
+// Integrates point_feature_rate (RK4, substeps <= 10 ms) for 'dt_s' seconds at constant
+// ('v_mps', 'w_radps'). Returns nullopt if the point leaves the region where the projection is
+// defined (comes within 5 cm of the image plane, or more than 80 deg off the optical axis).
 std::optional<PointFeature> propagate_point_feature(const PointFeature& feature, double v_mps,
                                                     double w_radps, double dt_s);
 

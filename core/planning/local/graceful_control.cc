@@ -11,8 +11,7 @@ EgocentricTarget to_egocentric(const Pose2& robot, const Pose2& target) {
   const double dx = target.x - robot.x;
   const double dy = target.y - robot.y;
   const double line_of_sight = std::atan2(dy, dx);
-  // sqrt, not hypot: no overflow is possible at map scales, and hypot was ~3% of a mission.
-  return {std::sqrt(dx * dx + dy * dy), wrap_angle(target.theta - line_of_sight),
+  return {std::hypot(dx, dy), wrap_angle(target.theta - line_of_sight),
           wrap_angle(robot.theta - line_of_sight)};
 }
 
@@ -37,10 +36,8 @@ UnicycleCommand graceful_command(const Pose2& robot, const Pose2& target, double
   const EgocentricTarget egocentric = to_egocentric(robot, target);
   if (egocentric.r_m < options.arrival_radius_m) return {};
   const double kappa = graceful_curvature(egocentric, options);
-  // lambda = 2 (the default) as a product: pow() was ~8% of a mission's CPU, for the same value.
-  const double bend =
-      options.lambda == 2.0 ? kappa * kappa : std::pow(std::abs(kappa), options.lambda);
-  const double v_curvature = v_max_mps / (1.0 + options.beta * bend);
+  const double v_curvature =
+      v_max_mps / (1.0 + options.beta * std::pow(std::abs(kappa), options.lambda));
   const double v = std::min(v_curvature, options.approach_gain_per_s * egocentric.r_m);
   return {v, kappa * v};
 }
