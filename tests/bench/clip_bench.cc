@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/perception/clip/clip_conv.h"
 #include "core/perception/clip/clip_detector.h"
 #include "core/perception/clip/clip_encoder.h"
 #include "tests/core/perception/clip/clip_test_weights.h"
@@ -94,6 +95,48 @@ void BM_Detect(benchmark::State& state) {
       detect_seconds / static_cast<double>(state.iterations()) / encode_seconds;
 }
 
+// One of RN50's convolutions alone, at the SIMD level this CPU picks (or VLPG_SIMD): a
+// range(0) x range(0) image of range(1) channels to range(2), kernel range(3), stride range(4),
+// padding kernel / 2, with ReLU. Reports GFLOP/s (2 per multiply-add).
+void BM_Conv(benchmark::State& state) {
+  const int side = static_cast<int>(state.range(0));
+  const int in = static_cast<int>(state.range(1));
+  const int out = static_cast<int>(state.range(2));
+  const int kernel = static_cast<int>(state.range(3));
+  const int stride = static_cast<int>(state.range(4));
+  const RowMatrix weight = RowMatrix::Random(out, kernel * kernel * in);
+  const Conv2d conv{{PackedMatrix(weight, resolve_clip_simd_level(SimdLevel::kAuto)),
+                     Eigen::RowVectorXf::Random(out)},
+                    in,
+                    kernel,
+                    stride,
+                    kernel / 2};
+  const FeatureMap x{side, side, RowMatrix::Random(side * side, in)};
+  for (auto _ : state) benchmark::DoNotOptimize(apply(conv, x, 1, true));
+  const double out_side = (side + 2 * (kernel / 2) - kernel) / stride + 1;
+  const double flop = 2.0 * out_side * out_side * out * kernel * kernel * in;
+  state.counters["GFLOPs"] =
+      benchmark::Counter(flop * 1e-9, benchmark::Counter::kIsIterationInvariantRate);
+}
+
+BENCHMARK(BM_Conv)
+    ->ArgNames({"side", "in", "out", "k", "s"})
+    ->Args({224, 3, 32, 3, 2})
+    ->Args({112, 32, 32, 3, 1})
+    ->Args({112, 32, 64, 3, 1})
+    ->Args({56, 64, 64, 3, 1})
+    ->Args({56, 128, 128, 3, 1})
+    ->Args({28, 128, 128, 3, 1})
+    ->Args({28, 256, 256, 3, 1})
+    ->Args({14, 256, 256, 3, 1})
+    ->Args({14, 512, 512, 3, 1})
+    ->Args({7, 512, 512, 3, 1})
+    ->Args({56, 64, 256, 1, 1})
+    ->Args({56, 256, 64, 1, 1})
+    ->Args({28, 512, 128, 1, 1})
+    ->Args({14, 1024, 256, 1, 1})
+    ->Args({7, 2048, 512, 1, 1})
+    ->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_EncodeImage)
     ->ArgNames({"rn50", "threads"})
     ->ArgsProduct({{kVitB32, kRN50}, {1, 2}})

@@ -3,82 +3,51 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <vector>
 
 namespace vlpg {
 namespace {
 
 constexpr float kBatchNormEpsilon = 1e-5f;  // nn.BatchNorm2d's default, as CLIP uses it.
-// Below this many input channels a kernel row's taps are too short a depth for the GEMM tiles
-// (the stem's first convolution, 3 channels): those convolutions keep im2col.
-constexpr int kMinShiftedChannels = 8;
-// The shifted-row GEMM computes 2 * padding dropped pixels per image row. Measured on RN50's 3x3
-// convolutions (AVX-512): faster than im2col from 28 pixels wide on (1.1x at 28, 1.4x at 56,
-// 2x at 112), slower at 14 (0.92x) and 7 (0.85x). So it needs this many image columns per
-// padding column.
-constexpr int kMinShiftedWidthPerPadding = 16;
 
-// One row per output pixel holding its kernel*kernel*in receptive field, zeros outside 'x'
-// (written where they fall: zero-filling the whole matrix first cost a pass over it).
-RowMatrix im2col(const Conv2d& conv, const FeatureMap& x, int out_height, int out_width) {
+// The indirection rows of 'conv' over 'x': for each output pixel, one pointer per tap (ky, kx)
+// to the input pixel it reads, or to 'zeros' where the tap falls in the padding. Nine pointers a
+// pixel replace a 9 x channels im2col row, and unlike a GEMM over the zero-padded image no
+// padding pixels are computed and dropped (that cost 14% at 14 px and 29% at 7 px).
+std::vector<const float*> indirection(const Conv2d& conv, const FeatureMap& x, int out_height,
+                                      int out_width, const float* zeros) {
   const int taps = conv.kernel * conv.kernel;
-  RowMatrix cols(out_height * out_width, taps * conv.in);
+  std::vector<const float*> rows(static_cast<std::size_t>(out_height) * out_width * taps);
+  const float** row = rows.data();
   for (int oy = 0; oy < out_height; ++oy) {
     for (int ox = 0; ox < out_width; ++ox) {
-      float* row = cols.row(oy * out_width + ox).data();
       for (int ky = 0; ky < conv.kernel; ++ky) {
         const int iy = oy * conv.stride - conv.padding + ky;
         for (int kx = 0; kx < conv.kernel; ++kx) {
           const int ix = ox * conv.stride - conv.padding + kx;
-          float* dst = row + (ky * conv.kernel + kx) * conv.in;
-          if (iy < 0 || iy >= x.height || ix < 0 || ix >= x.width) {
-            std::fill(dst, dst + conv.in, 0.0f);
-          } else {
-            const float* src = x.pixels.row(iy * x.width + ix).data();
-            std::copy(src, src + conv.in, dst);
-          }
+          const bool inside = iy >= 0 && iy < x.height && ix >= 0 && ix < x.width;
+          *row++ = inside ? x.pixels.row(iy * x.width + ix).data() : zeros;
         }
       }
     }
   }
-  return cols;
+  return rows;
 }
 
-// x with 'padding' zero pixels on every side, channels last, plus kernel - 1 zero pixels at the
-// end: the last output rows of a shifted-row GEMM read that far past the padded image.
-RowMatrix pad(const FeatureMap& x, int padding, int kernel) {
-  const int width = x.width + 2 * padding;
-  const int height = x.height + 2 * padding;
-  const auto channels = static_cast<int>(x.pixels.cols());
-  RowMatrix padded(height * width + kernel - 1, channels);
-  float* out = padded.data();
-  auto zeros = [&](int pixels) { out = std::fill_n(out, pixels * channels, 0.0f); };
-  zeros(padding * width + padding);
-  for (int y = 0; y < x.height; ++y) {
-    out = std::copy_n(x.pixels.row(y * x.width).data(), x.width * channels, out);
-    zeros(y + 1 < x.height ? 2 * padding : 0);
-  }
-  zeros(static_cast<int>(padded.data() + padded.size() - out) / channels);
-  return padded;
-}
-
-// A stride-1 convolution without im2col: one GEMM row per pixel of the padded width (the
-// 2 * padding rows past each image row are computed and dropped), reading each kernel row's taps
-// straight from the padded input (GemmInput's segments).
-FeatureMap apply_shifted(const Conv2d& conv, const FeatureMap& x, int out_height, int out_width,
-                         int num_threads, bool relu) {
-  const int padded_width = x.width + 2 * conv.padding;
-  const RowMatrix padded = pad(x, conv.padding, conv.kernel);
-  const GemmInput input{padded.data(), static_cast<std::size_t>(conv.in), out_height * padded_width,
-                        conv.kernel * conv.in, static_cast<std::size_t>(padded_width) * conv.in};
-  const int out = conv.linear.weight.out();
-  RowMatrix wide(input.rows, out);
-  gemm(conv.linear.weight, input,
-       epilogue_of(conv.linear, relu ? Activation::kRelu : Activation::kNone), wide.data(),
-       static_cast<std::size_t>(out), num_threads);
-  FeatureMap y{out_height, out_width, RowMatrix(out_height * out_width, out)};
-  for (int oy = 0; oy < out_height; ++oy) {
-    y.pixels.middleRows(oy * out_width, out_width) = wide.middleRows(oy * padded_width, out_width);
-  }
+// A k x k convolution as an indirect GEMM: the tiles read each tap through its pointer.
+RowMatrix apply_indirect(const Conv2d& conv, const FeatureMap& x, int out_height, int out_width,
+                         int num_threads, Activation activation) {
+  const std::vector<float> zeros(static_cast<std::size_t>(conv.in), 0.0f);
+  const std::vector<const float*> rows = indirection(conv, x, out_height, out_width, zeros.data());
+  const IndirectInput input{rows.data(), out_height * out_width, conv.kernel * conv.kernel,
+                            conv.in};
+  const PackedMatrix& weight = conv.linear.weight;
+  const int out = weight.out();
+  RowMatrix y(input.row_count, out);
+  const GemmEpilogue epilogue = epilogue_of(conv.linear, activation);
+  parallel_panels(num_threads, out, [&](int begin, int end) {
+    weight.multiply(input, begin, end, y.data(), static_cast<std::size_t>(out), epilogue);
+  });
   return y;
 }
 
@@ -112,11 +81,8 @@ FeatureMap apply(const Conv2d& conv, const FeatureMap& x, int num_threads, bool 
   y.width = (x.width + 2 * conv.padding - conv.kernel) / conv.stride + 1;
   if (conv.kernel == 1 && conv.stride == 1 && conv.padding == 0) {
     y.pixels = apply(conv.linear, x.pixels, num_threads, activation);
-  } else if (conv.stride == 1 && conv.in >= kMinShiftedChannels &&
-             x.width >= kMinShiftedWidthPerPadding * conv.padding) {
-    y = apply_shifted(conv, x, y.height, y.width, num_threads, relu);
   } else {
-    y.pixels = apply(conv.linear, im2col(conv, x, y.height, y.width), num_threads, activation);
+    y.pixels = apply_indirect(conv, x, y.height, y.width, num_threads, activation);
   }
   return y;
 }

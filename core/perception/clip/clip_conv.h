@@ -15,7 +15,8 @@ struct FeatureMap {
   RowMatrix pixels;  // height*width x channels.
 };
 
-// A square 2-D convolution with its eval-mode BatchNorm folded in (im2col + GEMM).
+// A square 2-D convolution with its eval-mode BatchNorm folded in: a GEMM (1x1) or an indirect
+// GEMM over the taps (k x k, any stride).
 struct Conv2d {
   Linear linear;  // out x kernel*kernel*in, columns ordered (ky, kx, in).
   int in = 0;

@@ -171,4 +171,54 @@ void PackedMatrix::multiply(const GemmInput& x, int begin, int end, float* y, st
   }
 }
 
+void PackedMatrix::multiply(const IndirectInput& x, int begin, int end, float* y,
+                            std::size_t y_stride, const GemmEpilogue& epilogue) const {
+  assert(0 <= begin && begin <= end && end <= out_);
+  assert(x.taps * x.channels == in_ && in_ > 0);
+  const int tile_rows = kernel_.max_rows;
+  const int row_block = std::max(1, kRowBlockRows / tile_rows) * tile_rows;
+  // A block is 'block_taps' whole taps, or one tap's channels cut into equal slices.
+  const int slices = (x.channels + kDepthBlock - 1) / kDepthBlock;
+  const int slice = (x.channels + slices - 1) / slices;
+  const int tap_blocks =
+      (x.taps + std::max(1, kDepthBlock / x.channels) - 1) / std::max(1, kDepthBlock / x.channels);
+  const int block_taps = slices > 1 ? 1 : (x.taps + tap_blocks - 1) / tap_blocks;
+  for (int r0 = 0; r0 < x.row_count; r0 += row_block) {
+    const int r1 = std::min(x.row_count, r0 + row_block);
+    for (int p = begin / kGemmPanelColumns; p * kGemmPanelColumns < end; ++p) {
+      const int column = p * kGemmPanelColumns;
+      const int first = std::max(begin, column) - column;
+      const int count = std::min(end, column + kGemmPanelColumns) - column - first;
+      const float* bias = epilogue.bias != nullptr ? epilogue.bias + column : nullptr;
+      for (int t0 = 0; t0 < x.taps; t0 += block_taps) {
+        const int taps = std::min(block_taps, x.taps - t0);
+        for (int c0 = 0; c0 < x.channels; c0 += slice) {
+          const int depth = std::min(slice, x.channels - c0);
+          const int k0 = t0 * x.channels + c0;
+          const bool last = k0 + taps * depth == in_;
+          for (int r = r0; r < r1; r += tile_rows) {
+            GemmTile tile{nullptr,
+                          0,
+                          panel(p) + static_cast<size_t>(k0) * kGemmPanelColumns,
+                          depth,
+                          std::min(tile_rows, r1 - r),
+                          y + r * y_stride + column,
+                          y_stride,
+                          first,
+                          count,
+                          k0 > 0 || epilogue.accumulate,
+                          last ? bias : nullptr,
+                          last ? epilogue.activation : Activation::kNone};
+            tile.indirection = x.rows + static_cast<std::size_t>(r) * x.taps + t0;
+            tile.indirection_stride = static_cast<std::size_t>(x.taps);
+            tile.taps = taps;
+            tile.channel = c0;
+            kernel_.tile(tile);
+          }
+        }
+      }
+    }
+  }
+}
+
 }  // namespace vlpg

@@ -29,6 +29,16 @@ struct GemmInput {
   static GemmInput of(const RowMatrix& x);
 };
 
+// The left operand of a convolution read through row pointers, without an im2col copy: row r,
+// tap s is the 'channels' floats at rows[r * taps + s] (an input pixel, or zeros where the tap
+// falls outside the image), so A(r, k) = rows[r * taps + k / channels][k % channels].
+struct IndirectInput {
+  const float* const* rows = nullptr;
+  int row_count = 0;
+  int taps = 0;
+  int channels = 0;  // taps * channels == PackedMatrix::in().
+};
+
 // What the GEMM does with each finished output value before it stores it.
 struct GemmEpilogue {
   const float* bias = nullptr;                // out() values added to the columns; nullptr: none.
@@ -65,6 +75,10 @@ class PackedMatrix {
   // 'y' (rows 'y_stride' floats apart).
   // 'epilogue' applies to those columns.
   void multiply(const GemmInput& x, int begin, int end, float* y, std::size_t y_stride,
+                const GemmEpilogue& epilogue = {}) const;
+  // The same for a convolution's taps: a depth block holds whole taps (or a slice of one tap's
+  // channels past kDepthBlock), so a tile keeps its accumulators across the taps.
+  void multiply(const IndirectInput& x, int begin, int end, float* y, std::size_t y_stride,
                 const GemmEpilogue& epilogue = {}) const;
 
  private:

@@ -48,19 +48,46 @@ VLPG_TARGET_AVX2 inline __m256 quick_gelu(__m256 x) {
 }
 
 template <int kRows>
-VLPG_TARGET_AVX2 void half_tile(const GemmTile& t, int half) {
-  __m256 acc[kRows][2];
-  for (int r = 0; r < kRows; ++r) acc[r][0] = acc[r][1] = _mm256_setzero_ps();
-  const float* b = t.panel + half * kHalf;
-  const float* a = t.a;
-  for (int k = 0; k < t.depth; ++k, b += kGemmPanelColumns, ++a) {
+VLPG_TARGET_AVX2 inline void accumulate_rows(const float* a, std::size_t a_stride, const float* b,
+                                             int depth, __m256 (&acc)[kRows][2]) {
+  for (int k = 0; k < depth; ++k, b += kGemmPanelColumns, ++a) {
     const __m256 b0 = _mm256_load_ps(b);
     const __m256 b1 = _mm256_load_ps(b + 8);
     for (int r = 0; r < kRows; ++r) {
-      const __m256 av = _mm256_broadcast_ss(a + r * t.a_stride);
+      const __m256 av = _mm256_broadcast_ss(a + r * a_stride);
       acc[r][0] = _mm256_fmadd_ps(av, b0, acc[r][0]);
       acc[r][1] = _mm256_fmadd_ps(av, b1, acc[r][1]);
     }
+  }
+}
+
+// The taps of a convolution through the tile's row pointers (GemmTile::indirection).
+template <int kRows>
+VLPG_TARGET_AVX2 inline void accumulate_taps(const GemmTile& t, const float* b,
+                                             __m256 (&acc)[kRows][2]) {
+  for (int s = 0; s < t.taps; ++s, b += static_cast<std::size_t>(t.depth) * kGemmPanelColumns) {
+    const float* a[kRows];
+    for (int r = 0; r < kRows; ++r) a[r] = t.indirection[r * t.indirection_stride + s] + t.channel;
+    for (int k = 0; k < t.depth; ++k) {
+      const __m256 b0 = _mm256_load_ps(b + k * kGemmPanelColumns);
+      const __m256 b1 = _mm256_load_ps(b + k * kGemmPanelColumns + 8);
+      for (int r = 0; r < kRows; ++r) {
+        const __m256 av = _mm256_broadcast_ss(a[r] + k);
+        acc[r][0] = _mm256_fmadd_ps(av, b0, acc[r][0]);
+        acc[r][1] = _mm256_fmadd_ps(av, b1, acc[r][1]);
+      }
+    }
+  }
+}
+
+template <int kRows>
+VLPG_TARGET_AVX2 void half_tile(const GemmTile& t, int half) {
+  __m256 acc[kRows][2];
+  for (int r = 0; r < kRows; ++r) acc[r][0] = acc[r][1] = _mm256_setzero_ps();
+  if (t.indirection != nullptr) {
+    accumulate_taps<kRows>(t, t.panel + half * kHalf, acc);
+  } else {
+    accumulate_rows<kRows>(t.a, t.a_stride, t.panel + half * kHalf, t.depth, acc);
   }
   for (int v = 0; v < 2; ++v) {
     const int base = half * kHalf + v * 8;

@@ -49,19 +49,46 @@ VLPG_TARGET_AVX512 inline __m512 quick_gelu(__m512 x) {
 }
 
 template <int kRows>
-VLPG_TARGET_AVX512 void tile_rows(const GemmTile& t) {
-  __m512 acc[kRows][2];
-  for (int r = 0; r < kRows; ++r) acc[r][0] = acc[r][1] = _mm512_setzero_ps();
-  const float* b = t.panel;
-  const float* a = t.a;
-  for (int k = 0; k < t.depth; ++k, b += kGemmPanelColumns, ++a) {
+VLPG_TARGET_AVX512 inline void accumulate_rows(const float* a, std::size_t a_stride, const float* b,
+                                               int depth, __m512 (&acc)[kRows][2]) {
+  for (int k = 0; k < depth; ++k, b += kGemmPanelColumns, ++a) {
     const __m512 b0 = _mm512_load_ps(b);
     const __m512 b1 = _mm512_load_ps(b + 16);
     for (int r = 0; r < kRows; ++r) {
-      const __m512 av = _mm512_set1_ps(a[r * t.a_stride]);
+      const __m512 av = _mm512_set1_ps(a[r * a_stride]);
       acc[r][0] = _mm512_fmadd_ps(av, b0, acc[r][0]);
       acc[r][1] = _mm512_fmadd_ps(av, b1, acc[r][1]);
     }
+  }
+}
+
+// The taps of a convolution through the tile's row pointers (GemmTile::indirection).
+template <int kRows>
+VLPG_TARGET_AVX512 inline void accumulate_taps(const GemmTile& t, __m512 (&acc)[kRows][2]) {
+  const float* b = t.panel;
+  for (int s = 0; s < t.taps; ++s, b += static_cast<std::size_t>(t.depth) * kGemmPanelColumns) {
+    const float* a[kRows];
+    for (int r = 0; r < kRows; ++r) a[r] = t.indirection[r * t.indirection_stride + s] + t.channel;
+    for (int k = 0; k < t.depth; ++k) {
+      const __m512 b0 = _mm512_load_ps(b + k * kGemmPanelColumns);
+      const __m512 b1 = _mm512_load_ps(b + k * kGemmPanelColumns + 16);
+      for (int r = 0; r < kRows; ++r) {
+        const __m512 av = _mm512_set1_ps(a[r][k]);
+        acc[r][0] = _mm512_fmadd_ps(av, b0, acc[r][0]);
+        acc[r][1] = _mm512_fmadd_ps(av, b1, acc[r][1]);
+      }
+    }
+  }
+}
+
+template <int kRows>
+VLPG_TARGET_AVX512 void tile_rows(const GemmTile& t) {
+  __m512 acc[kRows][2];
+  for (int r = 0; r < kRows; ++r) acc[r][0] = acc[r][1] = _mm512_setzero_ps();
+  if (t.indirection != nullptr) {
+    accumulate_taps<kRows>(t, acc);
+  } else {
+    accumulate_rows<kRows>(t.a, t.a_stride, t.panel, t.depth, acc);
   }
   for (int v = 0; v < 2; ++v) {
     const __mmask16 mask = column_mask(16 * v, t.first, t.count);

@@ -24,6 +24,11 @@ inline constexpr int kGemmPanelColumns = 32;
 // not null (it points at the panel's column 0, as 'c' does) and applying 'activation': the
 // last depth block of a tile finishes the layer, so its output is written once. Only columns
 // [first, first + count) are read or written. rows <= GemmKernel::max_rows.
+//
+// With 'indirection' set (a convolution's taps, no im2col), A is read through row pointers
+// instead of 'a': row r's k-th value is indirection[r * indirection_stride + k / depth][channel +
+// k % depth] for k < taps * depth, so one tile sums 'taps' taps of 'depth' channels each with its
+// accumulators held in registers across the taps.
 struct GemmTile {
   const float* a;
   std::size_t a_stride;
@@ -37,6 +42,10 @@ struct GemmTile {
   bool accumulate;
   const float* bias = nullptr;
   Activation activation = Activation::kNone;
+  const float* const* indirection = nullptr;
+  std::size_t indirection_stride = 0;  // Pointers between rows.
+  int taps = 1;
+  int channel = 0;  // The first value of each tap read.
 };
 
 using GemmTileKernel = void (*)(const GemmTile& tile);

@@ -10,11 +10,16 @@ constexpr int kMaxRows = 4;
 
 void scalar_tile(const GemmTile& t) {
   float acc[kMaxRows][kGemmPanelColumns] = {};
-  for (int k = 0; k < t.depth; ++k) {
-    const float* b = t.panel + static_cast<std::size_t>(k) * kGemmPanelColumns;
-    for (int r = 0; r < t.rows; ++r) {
-      const float a = t.a[r * t.a_stride + k];
-      for (int j = 0; j < kGemmPanelColumns; ++j) acc[r][j] += a * b[j];
+  const int taps = t.indirection != nullptr ? t.taps : 1;
+  for (int s = 0; s < taps; ++s) {
+    for (int k = 0; k < t.depth; ++k) {
+      const float* b = t.panel + (static_cast<std::size_t>(s) * t.depth + k) * kGemmPanelColumns;
+      for (int r = 0; r < t.rows; ++r) {
+        const float a = t.indirection != nullptr
+                            ? t.indirection[r * t.indirection_stride + s][t.channel + k]
+                            : t.a[r * t.a_stride + k];
+        for (int j = 0; j < kGemmPanelColumns; ++j) acc[r][j] += a * b[j];
+      }
     }
   }
   for (int r = 0; r < t.rows; ++r) {

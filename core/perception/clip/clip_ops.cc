@@ -44,15 +44,19 @@ void parallel_for(int num_threads, int count, const std::function<void(int, int)
   for (std::thread& worker : workers) worker.join();
 }
 
-void gemm(const PackedMatrix& weight, const GemmInput& x, const GemmEpilogue& epilogue, float* y,
-          std::size_t y_stride, int num_threads) {
-  const int out = weight.out();
+void parallel_panels(int num_threads, int out, const std::function<void(int, int)>& fn) {
   // Threads take whole panels, so no two write the same cache lines.
   const int panels = (out + kGemmPanelColumns - 1) / kGemmPanelColumns;
   const int threads = std::min(num_threads, std::max(1, out / kMinColumnsPerThread));
   parallel_for(threads, panels, [&](int first_panel, int end_panel) {
-    weight.multiply(x, first_panel * kGemmPanelColumns,
-                    std::min(out, end_panel * kGemmPanelColumns), y, y_stride, epilogue);
+    fn(first_panel * kGemmPanelColumns, std::min(out, end_panel * kGemmPanelColumns));
+  });
+}
+
+void gemm(const PackedMatrix& weight, const GemmInput& x, const GemmEpilogue& epilogue, float* y,
+          std::size_t y_stride, int num_threads) {
+  parallel_panels(num_threads, weight.out(), [&](int begin, int end) {
+    weight.multiply(x, begin, end, y, y_stride, epilogue);
   });
 }
 

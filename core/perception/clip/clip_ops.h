@@ -27,6 +27,9 @@ struct LayerNorm {
 // Runs fn(begin, end) over [0, count) split into at most 'num_threads' contiguous chunks, the
 // first on the calling thread. Each chunk must write disjoint memory.
 void parallel_for(int num_threads, int count, const std::function<void(int, int)>& fn);
+// Runs fn(begin, end) over the 'out' output columns of a GEMM split into whole panels (one
+// thread per at least 32 columns), at most 'num_threads' chunks.
+void parallel_panels(int num_threads, int out, const std::function<void(int, int)>& fn);
 
 // y = epilogue(x * weight^T) for the x.rows x weight.out() row-major matrix at 'y' (rows
 // 'y_stride' floats apart), the output panels split over 'num_threads'.

@@ -42,14 +42,17 @@ std::string describe(const Shape& s, SimdLevel level, int threads) {
          " padding " + std::to_string(s.padding) + ", " + std::to_string(threads) + " threads";
 }
 
-// Every path of apply(Conv2d) (1x1 as a plain GEMM, wide stride-1 convolutions as shifted-row
-// GEMMs, the rest through im2col) equals the definition on every kernel this CPU can run:
-// odd sizes, channel counts off the tile and panel widths, more channels than a depth block.
+// Both paths of apply(Conv2d) (1x1 as a plain GEMM, the rest as an indirect GEMM over the taps)
+// equal the definition on every kernel this CPU can run: odd sizes, channel counts off the tile
+// and panel widths, more channels than a depth block (one tap cut into slices), fewer (several
+// taps per block), stride 2, and images narrower than the kernel's reach.
 TEST(ClipConvTest, EveryPathMatchesTheDefinition) {
   const Shape shapes[] = {
       {20, 18, 8, 5, 3, 1, 1},    {17, 33, 13, 40, 3, 1, 1}, {32, 32, 100, 33, 3, 1, 1},
       {16, 16, 300, 64, 3, 1, 1}, {7, 7, 64, 70, 3, 1, 1},   {12, 40, 9, 20, 5, 1, 2},
-      {21, 19, 3, 16, 3, 2, 1},   {9, 11, 40, 96, 1, 1, 0},  {18, 36, 16, 7, 3, 1, 0}};
+      {21, 19, 3, 16, 3, 2, 1},   {9, 11, 40, 96, 1, 1, 0},  {18, 36, 16, 7, 3, 1, 0},
+      {14, 14, 520, 40, 3, 1, 1}, {3, 2, 24, 33, 3, 1, 1},   {10, 9, 70, 64, 3, 2, 1},
+      {6, 5, 32, 32, 1, 2, 0}};
   for (const SimdLevel level : {SimdLevel::kScalar, SimdLevel::kAvx2, SimdLevel::kAvx512}) {
     if (!simd_level_supported(level)) continue;
     for (const Shape& s : shapes) {
