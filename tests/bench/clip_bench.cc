@@ -112,7 +112,8 @@ void BM_Conv(benchmark::State& state) {
                     stride,
                     kernel / 2};
   const FeatureMap x{side, side, RowMatrix::Random(side * side, in)};
-  for (auto _ : state) benchmark::DoNotOptimize(apply(conv, x, 1, true));
+  ClipThreadPool pool(1);
+  for (auto _ : state) benchmark::DoNotOptimize(apply(conv, x, pool, true));
   const double out_side = (side + 2 * (kernel / 2) - kernel) / stride + 1;
   const double flop = 2.0 * out_side * out_side * out * kernel * kernel * in;
   state.counters["GFLOPs"] =

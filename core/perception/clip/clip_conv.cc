@@ -36,7 +36,7 @@ std::vector<const float*> indirection(const Conv2d& conv, const FeatureMap& x, i
 
 // A k x k convolution as an indirect GEMM: the tiles read each tap through its pointer.
 RowMatrix apply_indirect(const Conv2d& conv, const FeatureMap& x, int out_height, int out_width,
-                         int num_threads, Activation activation) {
+                         ClipThreadPool& pool, Activation activation) {
   const std::vector<float> zeros(static_cast<std::size_t>(conv.in), 0.0f);
   const std::vector<const float*> rows = indirection(conv, x, out_height, out_width, zeros.data());
   const IndirectInput input{rows.data(), out_height * out_width, conv.kernel * conv.kernel,
@@ -45,7 +45,7 @@ RowMatrix apply_indirect(const Conv2d& conv, const FeatureMap& x, int out_height
   const int out = weight.out();
   RowMatrix y(input.row_count, out);
   const GemmEpilogue epilogue = epilogue_of(conv.linear, activation);
-  parallel_panels(num_threads, out, [&](int begin, int end) {
+  parallel_panels(pool, out, [&](int begin, int end) {
     weight.multiply(input, begin, end, y.data(), static_cast<std::size_t>(out), epilogue);
   });
   return y;
@@ -74,28 +74,28 @@ Conv2d load_conv_bn(const TensorMap& weights, const std::string& conv, const std
   return Conv2d{{PackedMatrix(folded, simd), std::move(bias)}, in, kernel, stride, padding};
 }
 
-FeatureMap apply(const Conv2d& conv, const FeatureMap& x, int num_threads, bool relu) {
+FeatureMap apply(const Conv2d& conv, const FeatureMap& x, ClipThreadPool& pool, bool relu) {
   const Activation activation = relu ? Activation::kRelu : Activation::kNone;
   FeatureMap y;
   y.height = (x.height + 2 * conv.padding - conv.kernel) / conv.stride + 1;
   y.width = (x.width + 2 * conv.padding - conv.kernel) / conv.stride + 1;
   if (conv.kernel == 1 && conv.stride == 1 && conv.padding == 0) {
-    y.pixels = apply(conv.linear, x.pixels, num_threads, activation);
+    y.pixels = apply(conv.linear, x.pixels, pool, activation);
   } else {
-    y.pixels = apply_indirect(conv, x, y.height, y.width, num_threads, activation);
+    y.pixels = apply_indirect(conv, x, y.height, y.width, pool, activation);
   }
   return y;
 }
 
 FeatureMap apply_residual_relu(const Conv2d& conv, const FeatureMap& x, FeatureMap residual,
-                               int num_threads) {
+                               ClipThreadPool& pool) {
   assert(conv.kernel == 1 && conv.stride == 1 && conv.padding == 0);
   assert(residual.height == x.height && residual.width == x.width);
   assert(residual.pixels.cols() == conv.linear.weight.out());
   GemmEpilogue epilogue = epilogue_of(conv.linear, Activation::kRelu);
   epilogue.accumulate = true;
   gemm(conv.linear.weight, GemmInput::of(x.pixels), epilogue, residual.pixels.data(),
-       static_cast<std::size_t>(residual.pixels.cols()), num_threads);
+       static_cast<std::size_t>(residual.pixels.cols()), pool);
   return residual;
 }
 

@@ -32,11 +32,11 @@ Conv2d load_conv_bn(const TensorMap& weights, const std::string& conv, const std
                     int in, int out, int kernel, int stride, int padding, SimdLevel simd);
 
 // 'conv' applied to 'x', then max(., 0) if 'relu' (in the GEMM's epilogue: no extra pass).
-FeatureMap apply(const Conv2d& conv, const FeatureMap& x, int num_threads, bool relu = false);
+FeatureMap apply(const Conv2d& conv, const FeatureMap& x, ClipThreadPool& pool, bool relu = false);
 // max(residual + conv(x), 0) for a 1x1 stride-1 'conv': a Bottleneck's last convolution, its
 // shortcut and ReLU in one pass over the output ('residual' becomes the output).
 FeatureMap apply_residual_relu(const Conv2d& conv, const FeatureMap& x, FeatureMap residual,
-                               int num_threads);
+                               ClipThreadPool& pool);
 // nn.AvgPool2d('size') (stride 'size', no padding, floor).
 FeatureMap average_pool(const FeatureMap& x, int size);
 

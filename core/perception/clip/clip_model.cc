@@ -15,6 +15,7 @@ void ClipModelOptions::validate() const {
 
 ClipModel::ClipModel(const TensorMap& weights, const ClipModelOptions& options)
     : options_(validated(options)),
+      pool_(std::make_shared<ClipThreadPool>(options_.num_threads)),
       simd_(resolve_clip_simd_level(options.simd)),
       config_(infer_clip_config(weights, options.text_heads)),
       text_(weights, config_, simd_),
@@ -43,27 +44,24 @@ void ClipModel::check_image(const ClipImage& image) const {
 
 Eigen::VectorXf ClipModel::encode_image(const ClipImage& image) const {
   check_image(image);
-  return vit_ ? vit_->encode(image, options_.num_threads)
-              : resnet_->encode(image, options_.num_threads);
+  return vit_ ? vit_->encode(image, *pool_) : resnet_->encode(image, *pool_);
 }
 
 std::vector<Eigen::VectorXf> ClipModel::encode_images(const std::vector<ClipImage>& images) const {
   for (const ClipImage& image : images) check_image(image);
-  if (vit_) return vit_->encode(images, options_.num_threads);
+  if (vit_) return vit_->encode(images, *pool_);
   std::vector<Eigen::VectorXf> embeddings;
-  for (const ClipImage& image : images)
-    embeddings.push_back(resnet_->encode(image, options_.num_threads));
+  for (const ClipImage& image : images) embeddings.push_back(resnet_->encode(image, *pool_));
   return embeddings;
 }
 
 Eigen::VectorXf ClipModel::encode_text(const std::vector<int>& tokens) const {
-  return text_.encode(tokens, options_.num_threads);
+  return text_.encode(tokens, *pool_);
 }
 
 RowMatrix ClipModel::dense_features(const ClipImage& image) const {
   check_image(image);
-  return vit_ ? vit_->dense_features(image, options_.num_threads)
-              : resnet_->dense_features(image, options_.num_threads);
+  return vit_ ? vit_->dense_features(image, *pool_) : resnet_->dense_features(image, *pool_);
 }
 
 int ClipModel::dense_grid() const { return vit_ ? vit_->grid() : resnet_->grid(); }

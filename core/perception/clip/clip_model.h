@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -16,8 +17,10 @@
 namespace vlpg {
 
 struct ClipModelOptions {
-  int num_threads = 1;  // Threads per forward pass (GEMM columns and attention heads); >= 1.
-  int text_heads = 0;   // Text attention heads; 0 infers transformer_width / 64 as build_model.
+  // Threads per forward pass (GEMM columns and attention heads), started once with the model;
+  // >= 1.
+  int num_threads = 1;
+  int text_heads = 0;  // Text attention heads; 0 infers transformer_width / 64 as build_model.
   // The kernels' instruction set; kAuto: the VLPG_SIMD environment variable (scalar, avx2 or
   // avx512) if set, else the best this CPU has. A level the CPU lacks is refused at load.
   SimdLevel simd = SimdLevel::kAuto;
@@ -28,7 +31,8 @@ struct ClipModelOptions {
 
 // CLIP's forward pass (openai/CLIP model.py semantics, float32): a ViT or modified-ResNet image
 // tower and the text tower, the architecture inferred from the weights. Immutable after
-// construction; safe to call concurrently.
+// construction; safe to call concurrently (a pass that finds the threads busy with another runs
+// on its calling thread alone). Copies share the weights and the thread pool.
 class ClipModel {
  public:
   // Builds the model from state-dict tensors 'weights'. Throws ClipConfigError,
@@ -61,6 +65,7 @@ class ClipModel {
   void check_image(const ClipImage& image) const;
 
   ClipModelOptions options_;
+  std::shared_ptr<ClipThreadPool> pool_;  // options_.num_threads threads, with the caller.
   SimdLevel simd_;
   ClipConfig config_;
   std::optional<ClipVisionTransformer> vit_;

@@ -49,47 +49,47 @@ ClipModifiedResNet::ClipModifiedResNet(const TensorMap& weights, const ClipConfi
 }
 
 FeatureMap ClipModifiedResNet::forward(const Bottleneck& block, const FeatureMap& x,
-                                       int num_threads) const {
-  FeatureMap out = apply(block.conv1, x, num_threads, true);
-  out = apply(block.conv2, out, num_threads, true);
+                                       ClipThreadPool& pool) const {
+  FeatureMap out = apply(block.conv1, x, pool, true);
+  out = apply(block.conv2, out, pool, true);
   if (block.stride > 1) out = average_pool(out, block.stride);
   FeatureMap shortcut = !block.downsample ? x
                         : block.stride > 1
-                            ? apply(*block.downsample, average_pool(x, block.stride), num_threads)
-                            : apply(*block.downsample, x, num_threads);
-  return apply_residual_relu(block.conv3, out, std::move(shortcut), num_threads);
+                            ? apply(*block.downsample, average_pool(x, block.stride), pool)
+                            : apply(*block.downsample, x, pool);
+  return apply_residual_relu(block.conv3, out, std::move(shortcut), pool);
 }
 
-FeatureMap ClipModifiedResNet::features(const ClipImage& image, int num_threads) const {
+FeatureMap ClipModifiedResNet::features(const ClipImage& image, ClipThreadPool& pool) const {
   const int side = image.resolution;
   FeatureMap x{side, side, RowMatrix(side * side, 3)};
   for (int c = 0; c < 3; ++c) {
     for (int i = 0; i < side * side; ++i)
       x.pixels(i, c) = image.chw[static_cast<size_t>(c) * side * side + i];
   }
-  for (const Conv2d& conv : stem_) x = apply(conv, x, num_threads, true);
+  for (const Conv2d& conv : stem_) x = apply(conv, x, pool, true);
   x = average_pool(x, 2);
-  for (const Bottleneck& block : blocks_) x = forward(block, x, num_threads);
+  for (const Bottleneck& block : blocks_) x = forward(block, x, pool);
   assert(x.height == grid_ && x.width == grid_);
   return x;
 }
 
-Eigen::VectorXf ClipModifiedResNet::encode(const ClipImage& image, int num_threads) const {
-  const FeatureMap x = features(image, num_threads);
+Eigen::VectorXf ClipModifiedResNet::encode(const ClipImage& image, ClipThreadPool& pool) const {
+  const FeatureMap x = features(image, pool);
   RowMatrix tokens(1 + grid_ * grid_, x.pixels.cols());
   tokens.row(0) = x.pixels.colwise().mean();
   tokens.bottomRows(grid_ * grid_) = x.pixels;
   tokens += positional_embedding_;
-  const RowMatrix query = apply(q_proj_, tokens.topRows(1), num_threads);
-  const RowMatrix pooled = multi_head_attention(query, apply(k_proj_, tokens, num_threads),
-                                                apply(v_proj_, tokens, num_threads), heads_, false,
-                                                num_threads, q_proj_.weight.level());
-  return apply(c_proj_, pooled, num_threads).transpose();
+  const RowMatrix query = apply(q_proj_, tokens.topRows(1), pool);
+  const RowMatrix pooled =
+      multi_head_attention(query, apply(k_proj_, tokens, pool), apply(v_proj_, tokens, pool),
+                           heads_, false, pool, q_proj_.weight.level());
+  return apply(c_proj_, pooled, pool).transpose();
 }
 
-RowMatrix ClipModifiedResNet::dense_features(const ClipImage& image, int num_threads) const {
-  const FeatureMap x = features(image, num_threads);
-  return apply(c_proj_, apply(v_proj_, x.pixels, num_threads), num_threads);
+RowMatrix ClipModifiedResNet::dense_features(const ClipImage& image, ClipThreadPool& pool) const {
+  const FeatureMap x = features(image, pool);
+  return apply(c_proj_, apply(v_proj_, x.pixels, pool), pool);
 }
 
 }  // namespace vlpg

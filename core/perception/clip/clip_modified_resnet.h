@@ -18,10 +18,10 @@ class ClipModifiedResNet {
   ClipModifiedResNet(const TensorMap& weights, const ClipConfig& config, SimdLevel simd);
 
   // The unnormalised embedding of 'image' (config resolution, CLIP-normalised CHW).
-  Eigen::VectorXf encode(const ClipImage& image, int num_threads) const;
+  Eigen::VectorXf encode(const ClipImage& image, ClipThreadPool& pool) const;
   // MaskCLIP dense features: the attention pool's value and output projections applied to each
   // final-stage pixel. Returns grid*grid x embed_dim, row-major over the grid.
-  RowMatrix dense_features(const ClipImage& image, int num_threads) const;
+  RowMatrix dense_features(const ClipImage& image, ClipThreadPool& pool) const;
   // Final-stage pixels per side (resolution / 32).
   int grid() const { return grid_; }
 
@@ -34,8 +34,8 @@ class ClipModifiedResNet {
     std::optional<Conv2d> downsample;  // After average pooling by 'stride'.
   };
 
-  FeatureMap features(const ClipImage& image, int num_threads) const;
-  FeatureMap forward(const Bottleneck& block, const FeatureMap& x, int num_threads) const;
+  FeatureMap features(const ClipImage& image, ClipThreadPool& pool) const;
+  FeatureMap forward(const Bottleneck& block, const FeatureMap& x, ClipThreadPool& pool) const;
 
   int grid_;
   int heads_;

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <thread>
 #include <vector>
 
 #include "core/perception/clip/clip_activation.h"
@@ -29,41 +28,39 @@ void check_size(const TensorMap& weights, const std::string& name, int64_t expec
 
 }  // namespace
 
-void parallel_for(int num_threads, int count, const std::function<void(int, int)>& fn) {
-  const int chunks = std::max(1, std::min(num_threads, count));
+void parallel_for(ClipThreadPool& pool, int count, const std::function<void(int, int)>& fn,
+                  int max_chunks) {
+  const int chunks = std::max(1, std::min({pool.size(), count, max_chunks}));
   if (chunks == 1) {
     fn(0, count);
     return;
   }
-  std::vector<std::thread> workers;
-  workers.reserve(chunks - 1);
-  for (int c = 1; c < chunks; ++c) {
-    workers.emplace_back(fn, count * c / chunks, count * (c + 1) / chunks);
-  }
-  fn(0, count / chunks);
-  for (std::thread& worker : workers) worker.join();
+  pool.run(chunks, [&](int c) { fn(count * c / chunks, count * (c + 1) / chunks); });
 }
 
-void parallel_panels(int num_threads, int out, const std::function<void(int, int)>& fn) {
+void parallel_panels(ClipThreadPool& pool, int out, const std::function<void(int, int)>& fn) {
   // Threads take whole panels, so no two write the same cache lines.
   const int panels = (out + kGemmPanelColumns - 1) / kGemmPanelColumns;
-  const int threads = std::min(num_threads, std::max(1, out / kMinColumnsPerThread));
-  parallel_for(threads, panels, [&](int first_panel, int end_panel) {
-    fn(first_panel * kGemmPanelColumns, std::min(out, end_panel * kGemmPanelColumns));
-  });
+  parallel_for(
+      pool, panels,
+      [&](int first_panel, int end_panel) {
+        fn(first_panel * kGemmPanelColumns, std::min(out, end_panel * kGemmPanelColumns));
+      },
+      std::max(1, out / kMinColumnsPerThread));
 }
 
 void gemm(const PackedMatrix& weight, const GemmInput& x, const GemmEpilogue& epilogue, float* y,
-          std::size_t y_stride, int num_threads) {
-  parallel_panels(num_threads, weight.out(), [&](int begin, int end) {
+          std::size_t y_stride, ClipThreadPool& pool) {
+  parallel_panels(pool, weight.out(), [&](int begin, int end) {
     weight.multiply(x, begin, end, y, y_stride, epilogue);
   });
 }
 
-RowMatrix apply(const Linear& linear, const RowMatrix& x, int num_threads, Activation activation) {
+RowMatrix apply(const Linear& linear, const RowMatrix& x, ClipThreadPool& pool,
+                Activation activation) {
   RowMatrix y(x.rows(), linear.weight.out());
   gemm(linear.weight, GemmInput::of(x), epilogue_of(linear, activation), y.data(),
-       static_cast<std::size_t>(y.cols()), num_threads);
+       static_cast<std::size_t>(y.cols()), pool);
   return y;
 }
 
@@ -90,7 +87,7 @@ void quick_gelu(RowMatrix& x) {
 RowMatrix multi_head_attention(const Eigen::Ref<const RowMatrix>& q,
                                const Eigen::Ref<const RowMatrix>& k,
                                const Eigen::Ref<const RowMatrix>& v, int heads, bool causal,
-                               int num_threads, SimdLevel level) {
+                               ClipThreadPool& pool, SimdLevel level) {
   const auto width = static_cast<int>(q.cols());
   const int head_width = width / heads;
   const float scale = 1.0f / std::sqrt(static_cast<float>(head_width));
@@ -99,7 +96,7 @@ RowMatrix multi_head_attention(const Eigen::Ref<const RowMatrix>& q,
   RowMatrix out(queries, width);
   // Both products run on the GEMM tiles: a head's keys and values are packed as the weights
   // (a few KB), the queries and the attention weights are the rows.
-  parallel_for(num_threads, heads, [&](int begin, int end) {
+  parallel_for(pool, heads, [&](int begin, int end) {
     RowMatrix scores(queries, keys);
     for (int h = begin; h < end; ++h) {
       const int c0 = h * head_width;

@@ -3,10 +3,12 @@
 
 #include <Eigen/Core>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <string>
 
 #include "core/perception/clip/clip_gemm.h"
+#include "core/perception/clip/clip_thread_pool.h"
 #include "core/perception/clip/safetensors.h"
 
 namespace vlpg {
@@ -24,22 +26,24 @@ struct LayerNorm {
   Eigen::RowVectorXf bias;
 };
 
-// Runs fn(begin, end) over [0, count) split into at most 'num_threads' contiguous chunks, the
-// first on the calling thread. Each chunk must write disjoint memory.
-void parallel_for(int num_threads, int count, const std::function<void(int, int)>& fn);
+// Runs fn(begin, end) over [0, count) split into at most pool.size() and 'max_chunks' contiguous
+// chunks on the threads of 'pool', the first on the calling thread. Each chunk must write
+// disjoint memory.
+void parallel_for(ClipThreadPool& pool, int count, const std::function<void(int, int)>& fn,
+                  int max_chunks = std::numeric_limits<int>::max());
 // Runs fn(begin, end) over the 'out' output columns of a GEMM split into whole panels (one
-// thread per at least 32 columns), at most 'num_threads' chunks.
-void parallel_panels(int num_threads, int out, const std::function<void(int, int)>& fn);
+// thread per at least 32 columns) on the threads of 'pool'.
+void parallel_panels(ClipThreadPool& pool, int out, const std::function<void(int, int)>& fn);
 
 // y = epilogue(x * weight^T) for the x.rows x weight.out() row-major matrix at 'y' (rows
-// 'y_stride' floats apart), the output panels split over 'num_threads'.
+// 'y_stride' floats apart), the output panels split over the threads of 'pool'.
 void gemm(const PackedMatrix& weight, const GemmInput& x, const GemmEpilogue& epilogue, float* y,
-          std::size_t y_stride, int num_threads);
+          std::size_t y_stride, ClipThreadPool& pool);
 // The epilogue that adds the bias of 'linear' (if any), then 'activation'.
 GemmEpilogue epilogue_of(const Linear& linear, Activation activation);
 // 'linear' applied to each row of 'x', then 'activation' (in the GEMM's epilogue: no extra pass),
-// output columns split over 'num_threads'.
-RowMatrix apply(const Linear& linear, const RowMatrix& x, int num_threads,
+// output columns split over the threads of 'pool'.
+RowMatrix apply(const Linear& linear, const RowMatrix& x, ClipThreadPool& pool,
                 Activation activation = Activation::kNone);
 // 'norm' applied to each row of 'x'.
 RowMatrix apply(const LayerNorm& norm, const RowMatrix& x);
@@ -52,7 +56,7 @@ void quick_gelu(RowMatrix& x);
 RowMatrix multi_head_attention(const Eigen::Ref<const RowMatrix>& q,
                                const Eigen::Ref<const RowMatrix>& k,
                                const Eigen::Ref<const RowMatrix>& v, int heads, bool causal,
-                               int num_threads, SimdLevel level);
+                               ClipThreadPool& pool, SimdLevel level);
 
 // The tensor 'name' of 'weights' as a rows x cols matrix (rows * cols values of any shape).
 RowMatrix load_matrix(const TensorMap& weights, const std::string& name, int rows, int cols);

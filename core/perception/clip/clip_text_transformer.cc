@@ -22,7 +22,8 @@ ClipTextTransformer::ClipTextTransformer(const TensorMap& weights, const ClipCon
                                    config.embed_dim, simd, true),
                        {}} {}
 
-Eigen::VectorXf ClipTextTransformer::encode(const std::vector<int>& tokens, int num_threads) const {
+Eigen::VectorXf ClipTextTransformer::encode(const std::vector<int>& tokens,
+                                            ClipThreadPool& pool) const {
   if (static_cast<int>(tokens.size()) != context_length_) {
     throw std::invalid_argument("CLIP text of " + std::to_string(tokens.size()) +
                                 " tokens; the model needs exactly " +
@@ -40,8 +41,8 @@ Eigen::VectorXf ClipTextTransformer::encode(const std::vector<int>& tokens, int 
   RowMatrix x(end + 1, width_);
   for (int i = 0; i <= end; ++i) x.row(i) = token_embedding.row(tokens[i]);
   x += positional_embedding_.topRows(end + 1);
-  x = transformer_.forward(std::move(x), true, num_threads);
-  return apply(text_projection_, apply(ln_final_, x.bottomRows(1)), num_threads).transpose();
+  x = transformer_.forward(std::move(x), true, pool);
+  return apply(text_projection_, apply(ln_final_, x.bottomRows(1)), pool).transpose();
 }
 
 }  // namespace vlpg

@@ -20,7 +20,7 @@ class ClipTextTransformer {
   // The unnormalised embedding of 'tokens' (context_length ids: start, BPE ids, end, zeros).
   // Only positions up to the end token are computed: the causal mask makes later ones irrelevant
   // to it. Throws std::invalid_argument on a wrong length or an id outside the vocabulary.
-  Eigen::VectorXf encode(const std::vector<int>& tokens, int num_threads) const;
+  Eigen::VectorXf encode(const std::vector<int>& tokens, ClipThreadPool& pool) const;
 
  private:
   int context_length_;

@@ -22,8 +22,8 @@ ClipTransformer::ClipTransformer(const TensorMap& weights, const std::string& pr
 }
 
 RowMatrix ClipTransformer::attention(const ResidualAttentionBlock& block, const RowMatrix& x,
-                                     bool causal, int num_threads, int sequence_length) const {
-  const RowMatrix qkv = apply(block.in_proj, apply(block.ln_1, x), num_threads);
+                                     bool causal, ClipThreadPool& pool, int sequence_length) const {
+  const RowMatrix qkv = apply(block.in_proj, apply(block.ln_1, x), pool);
   const auto rows = static_cast<int>(x.rows());
   const int length = sequence_length > 0 ? sequence_length : rows;
   RowMatrix heads(rows, width_);
@@ -31,31 +31,30 @@ RowMatrix ClipTransformer::attention(const ResidualAttentionBlock& block, const 
     const auto sequence = qkv.middleRows(s, length);
     heads.middleRows(s, length) = multi_head_attention(
         sequence.leftCols(width_), sequence.middleCols(width_, width_), sequence.rightCols(width_),
-        heads_, causal, num_threads, block.in_proj.weight.level());
+        heads_, causal, pool, block.in_proj.weight.level());
   }
-  return apply(block.out_proj, heads, num_threads);
+  return apply(block.out_proj, heads, pool);
 }
 
-RowMatrix ClipTransformer::forward(RowMatrix x, bool causal, int num_threads, int end_layer,
+RowMatrix ClipTransformer::forward(RowMatrix x, bool causal, ClipThreadPool& pool, int end_layer,
                                    int sequence_length) const {
   assert(sequence_length == 0 || x.rows() % sequence_length == 0);
   for (int i = 0; i < end_layer; ++i) {
     const ResidualAttentionBlock& block = blocks_[i];
-    x += attention(block, x, causal, num_threads, sequence_length);
-    const RowMatrix hidden =
-        apply(block.c_fc, apply(block.ln_2, x), num_threads, Activation::kQuickGelu);
-    x += apply(block.c_proj, hidden, num_threads);
+    x += attention(block, x, causal, pool, sequence_length);
+    const RowMatrix hidden = apply(block.c_fc, apply(block.ln_2, x), pool, Activation::kQuickGelu);
+    x += apply(block.c_proj, hidden, pool);
   }
   return x;
 }
 
-RowMatrix ClipTransformer::value_path(const RowMatrix& x, int layer, int num_threads) const {
+RowMatrix ClipTransformer::value_path(const RowMatrix& x, int layer, ClipThreadPool& pool) const {
   const ResidualAttentionBlock& block = blocks_[layer];
   RowMatrix qkv(x.rows(), 3 * width_);  // Only the value columns are computed.
   block.in_proj.weight.multiply(apply(block.ln_1, x), 2 * width_, 3 * width_, qkv);
   RowMatrix values = qkv.rightCols(width_);
   values.rowwise() += block.in_proj.bias.tail(width_);
-  return apply(block.out_proj, values, num_threads);
+  return apply(block.out_proj, values, pool);
 }
 
 }  // namespace vlpg

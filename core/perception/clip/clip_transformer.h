@@ -31,22 +31,22 @@ class ClipTransformer {
   // Runs blocks [0, 'end_layer') over 'x' (tokens x width); 'causal' masks later tokens.
   // 'sequence_length' > 0 makes 'x' a stack of sequences of that many tokens that attend within
   // their own sequence only (frames embedded in one pass); 0: one sequence.
-  RowMatrix forward(RowMatrix x, bool causal, int num_threads, int end_layer,
+  RowMatrix forward(RowMatrix x, bool causal, ClipThreadPool& pool, int end_layer,
                     int sequence_length = 0) const;
-  RowMatrix forward(RowMatrix x, bool causal, int num_threads) const {
-    return forward(std::move(x), causal, num_threads, layers());
+  RowMatrix forward(RowMatrix x, bool causal, ClipThreadPool& pool) const {
+    return forward(std::move(x), causal, pool, layers());
   }
 
   // The value path of block 'layer' (out_proj(v(ln_1(x)))) without residual or MLP, MaskCLIP's
   // dense features: each token's output depends on that token only.
-  RowMatrix value_path(const RowMatrix& x, int layer, int num_threads) const;
+  RowMatrix value_path(const RowMatrix& x, int layer, ClipThreadPool& pool) const;
 
   int layers() const { return static_cast<int>(blocks_.size()); }
   int width() const { return width_; }
 
  private:
   RowMatrix attention(const ResidualAttentionBlock& block, const RowMatrix& x, bool causal,
-                      int num_threads, int sequence_length) const;
+                      ClipThreadPool& pool, int sequence_length) const;
 
   int width_;
   int heads_;

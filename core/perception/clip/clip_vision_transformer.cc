@@ -23,7 +23,7 @@ ClipVisionTransformer::ClipVisionTransformer(const TensorMap& weights, const Cli
       proj_{load_packed(weights, "visual.proj", config.vision_width, config.embed_dim, simd, true),
             {}} {}
 
-RowMatrix ClipVisionTransformer::embed(const ClipImage& image, int num_threads) const {
+RowMatrix ClipVisionTransformer::embed(const ClipImage& image, ClipThreadPool& pool) const {
   assert(image.resolution == resolution_);
   // One row per patch, columns ordered (channel, y, x) as conv1's weight.
   RowMatrix patches(grid_ * grid_, 3 * patch_ * patch_);
@@ -42,46 +42,43 @@ RowMatrix ClipVisionTransformer::embed(const ClipImage& image, int num_threads) 
   }
   RowMatrix tokens(1 + grid_ * grid_, class_embedding_.size());
   tokens.row(0) = class_embedding_;
-  tokens.bottomRows(grid_ * grid_) = apply(conv1_, patches, num_threads);
+  tokens.bottomRows(grid_ * grid_) = apply(conv1_, patches, pool);
   tokens += positional_embedding_;
   return apply(ln_pre_, tokens);
 }
 
-Eigen::VectorXf ClipVisionTransformer::encode(const ClipImage& image, int num_threads) const {
-  const RowMatrix tokens = transformer_.forward(embed(image, num_threads), false, num_threads);
+Eigen::VectorXf ClipVisionTransformer::encode(const ClipImage& image, ClipThreadPool& pool) const {
+  const RowMatrix tokens = transformer_.forward(embed(image, pool), false, pool);
   const RowMatrix class_token = apply(ln_post_, tokens.topRows(1));
-  return apply(proj_, class_token, num_threads).transpose();
+  return apply(proj_, class_token, pool).transpose();
 }
 
 std::vector<Eigen::VectorXf> ClipVisionTransformer::encode(const std::vector<ClipImage>& images,
-                                                           int num_threads) const {
+                                                           ClipThreadPool& pool) const {
   const int length = 1 + grid_ * grid_;
   RowMatrix tokens(length * static_cast<int>(images.size()), class_embedding_.size());
   for (size_t i = 0; i < images.size(); ++i) {
-    tokens.middleRows(static_cast<Eigen::Index>(i) * length, length) =
-        embed(images[i], num_threads);
+    tokens.middleRows(static_cast<Eigen::Index>(i) * length, length) = embed(images[i], pool);
   }
-  tokens =
-      transformer_.forward(std::move(tokens), false, num_threads, transformer_.layers(), length);
+  tokens = transformer_.forward(std::move(tokens), false, pool, transformer_.layers(), length);
   RowMatrix class_tokens(images.size(), tokens.cols());
   for (size_t i = 0; i < images.size(); ++i) {
     class_tokens.row(static_cast<Eigen::Index>(i)) =
         tokens.row(static_cast<Eigen::Index>(i) * length);
   }
-  const RowMatrix embeddings = apply(proj_, apply(ln_post_, class_tokens), num_threads);
+  const RowMatrix embeddings = apply(proj_, apply(ln_post_, class_tokens), pool);
   std::vector<Eigen::VectorXf> result;
   for (Eigen::Index i = 0; i < embeddings.rows(); ++i)
     result.push_back(embeddings.row(i).transpose());
   return result;
 }
 
-RowMatrix ClipVisionTransformer::dense_features(const ClipImage& image, int num_threads) const {
+RowMatrix ClipVisionTransformer::dense_features(const ClipImage& image,
+                                                ClipThreadPool& pool) const {
   const int last = transformer_.layers() - 1;
-  const RowMatrix tokens =
-      transformer_.forward(embed(image, num_threads), false, num_threads, last);
-  const RowMatrix values =
-      transformer_.value_path(tokens.bottomRows(grid_ * grid_), last, num_threads);
-  return apply(proj_, apply(ln_post_, values), num_threads);
+  const RowMatrix tokens = transformer_.forward(embed(image, pool), false, pool, last);
+  const RowMatrix values = transformer_.value_path(tokens.bottomRows(grid_ * grid_), last, pool);
+  return apply(proj_, apply(ln_post_, values), pool);
 }
 
 }  // namespace vlpg

@@ -18,18 +18,19 @@ class ClipVisionTransformer {
   ClipVisionTransformer(const TensorMap& weights, const ClipConfig& config, SimdLevel simd);
 
   // The unnormalised embedding of 'image' (config resolution, CLIP-normalised CHW).
-  Eigen::VectorXf encode(const ClipImage& image, int num_threads) const;
+  Eigen::VectorXf encode(const ClipImage& image, ClipThreadPool& pool) const;
   // encode() of each of 'images', their tokens stacked so that each GEMM runs all frames at once.
-  std::vector<Eigen::VectorXf> encode(const std::vector<ClipImage>& images, int num_threads) const;
+  std::vector<Eigen::VectorXf> encode(const std::vector<ClipImage>& images,
+                                      ClipThreadPool& pool) const;
   // MaskCLIP dense features: per patch (row-major over the grid), the last block's value path,
   // ln_post and the projection. Returns grid*grid x embed_dim.
-  RowMatrix dense_features(const ClipImage& image, int num_threads) const;
+  RowMatrix dense_features(const ClipImage& image, ClipThreadPool& pool) const;
   // Patches per side.
   int grid() const { return grid_; }
 
  private:
   // Tokens (class token first) after the patch embedding, positions and ln_pre.
-  RowMatrix embed(const ClipImage& image, int num_threads) const;
+  RowMatrix embed(const ClipImage& image, ClipThreadPool& pool) const;
 
   int resolution_;
   int patch_;

@@ -62,7 +62,8 @@ TEST(ClipConvTest, EveryPathMatchesTheDefinition) {
       const Conv2d conv{{PackedMatrix(weight, level), bias}, s.in, s.kernel, s.stride, s.padding};
       const FeatureMap x{s.height, s.width, RowMatrix::Random(s.height * s.width, s.in)};
       for (const int threads : {1, 2}) {
-        const FeatureMap y = apply(conv, x, threads);
+        ClipThreadPool pool(threads);
+        const FeatureMap y = apply(conv, x, pool);
         const int out_height = (s.height + 2 * s.padding - s.kernel) / s.stride + 1;
         const int out_width = (s.width + 2 * s.padding - s.kernel) / s.stride + 1;
         ASSERT_EQ(y.height, out_height) << describe(s, level, threads);
@@ -72,7 +73,7 @@ TEST(ClipConvTest, EveryPathMatchesTheDefinition) {
         const float tolerance = 1e-5f + 1e-7f * static_cast<float>(taps * s.in);
         EXPECT_LE((y.pixels - expected).cwiseAbs().maxCoeff(), tolerance)
             << describe(s, level, threads);
-        const FeatureMap rectified = apply(conv, x, threads, true);
+        const FeatureMap rectified = apply(conv, x, pool, true);
         EXPECT_LE((rectified.pixels - expected.cwiseMax(0.0f)).cwiseAbs().maxCoeff(), tolerance)
             << "relu, " << describe(s, level, threads);
       }
@@ -95,7 +96,8 @@ TEST(ClipConvTest, ResidualReluAddsTheShortcutBeforeTheRelu) {
           ((x.pixels * weight.transpose()).rowwise() + conv.linear.bias + residual.pixels)
               .cwiseMax(0.0f);
       for (const int threads : {1, 2}) {
-        const FeatureMap y = apply_residual_relu(conv, x, residual, threads);
+        ClipThreadPool pool(threads);
+        const FeatureMap y = apply_residual_relu(conv, x, residual, pool);
         EXPECT_LE((y.pixels - expected).cwiseAbs().maxCoeff(),
                   1e-5f + 1e-7f * static_cast<float>(in))
             << simd_level_name(level) << ": " << in << " -> " << out << ", " << threads

@@ -17,11 +17,12 @@ TEST(ClipOpsTest, LinearMatchesThePlainProductForAnyShape) {
       for (const auto& [in, out] :
            {std::pair{37, 11}, std::pair{64, 96}, std::pair{5, 1}, std::pair{300, 70}}) {
         for (const int threads : {1, 2}) {
+          ClipThreadPool pool(threads);
           const RowMatrix weight = RowMatrix::Random(out, in);
           const Linear linear{PackedMatrix(weight, level), Eigen::RowVectorXf::Random(out)};
           const RowMatrix x = RowMatrix::Random(rows, in);
           const RowMatrix expected = (x * weight.transpose()).rowwise() + linear.bias;
-          const RowMatrix actual = apply(linear, x, threads);
+          const RowMatrix actual = apply(linear, x, pool);
           // float32 rounding of 'in' products of values in [-1, 1], in another order.
           const float tolerance = 1e-5f + 1e-7f * static_cast<float>(in);
           EXPECT_LE((actual - expected).cwiseAbs().maxCoeff(), tolerance)
@@ -61,15 +62,17 @@ TEST(ClipOpsTest, EpilogueActivationsMatchTheSeparatePasses) {
     RowMatrix x = RowMatrix::Random(19, 37);
     x.row(0) = 8.0f * weight.row(0);  // Output column 0: +-8 |w_0|^2, about +-100.
     x.row(1) = -8.0f * weight.row(0);
-    const RowMatrix plain = apply(linear, x, 1);
+    ClipThreadPool one(1);
+    ClipThreadPool two(2);
+    const RowMatrix plain = apply(linear, x, one);
     RowMatrix gelu = plain;
     quick_gelu(gelu);
-    const RowMatrix fused = apply(linear, x, 1, Activation::kQuickGelu);
+    const RowMatrix fused = apply(linear, x, one, Activation::kQuickGelu);
     const float max_difference =
         ((fused - gelu).array() / (1.0f + gelu.array().abs())).abs().maxCoeff();
     EXPECT_LE(max_difference, 1e-6f) << simd_level_name(level);
     EXPECT_GE(plain.cwiseAbs().maxCoeff(), 50.0f);
-    EXPECT_EQ(apply(linear, x, 2, Activation::kRelu), plain.cwiseMax(0.0f))
+    EXPECT_EQ(apply(linear, x, two, Activation::kRelu), plain.cwiseMax(0.0f))
         << simd_level_name(level);
   }
 }
@@ -107,7 +110,8 @@ TEST(ClipOpsTest, AttentionMatchesTheDefinitionOnEveryKernel) {
         if (causal && queries != keys) continue;
         const RowMatrix expected = naive_attention(q, k, v, 3, causal);
         for (const int threads : {1, 2}) {
-          EXPECT_LE((multi_head_attention(q, k, v, 3, causal, threads, level) - expected)
+          ClipThreadPool pool(threads);
+          EXPECT_LE((multi_head_attention(q, k, v, 3, causal, pool, level) - expected)
                         .cwiseAbs()
                         .maxCoeff(),
                     1e-5f)
@@ -124,9 +128,10 @@ TEST(ClipOpsTest, CausalAttentionIgnoresLaterTokens) {
     if (!simd_level_supported(level)) continue;
     const RowMatrix q = RowMatrix::Random(5, 8), k = RowMatrix::Random(5, 8);
     const RowMatrix v = RowMatrix::Random(5, 8);
-    const RowMatrix full = multi_head_attention(q, k, v, 2, true, 1, level);
+    ClipThreadPool pool(1);
+    const RowMatrix full = multi_head_attention(q, k, v, 2, true, pool, level);
     const RowMatrix prefix =
-        multi_head_attention(q.topRows(3), k.topRows(3), v.topRows(3), 2, true, 1, level);
+        multi_head_attention(q.topRows(3), k.topRows(3), v.topRows(3), 2, true, pool, level);
     EXPECT_LE((full.topRows(3) - prefix).cwiseAbs().maxCoeff(), 1e-6f);
     // The first token attends to itself only.
     EXPECT_LE((full.row(0) - v.row(0)).cwiseAbs().maxCoeff(), 1e-6f);
