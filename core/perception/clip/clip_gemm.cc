@@ -38,6 +38,11 @@ std::shared_ptr<float[]> allocate_zeroed(std::size_t count) {
   return std::shared_ptr<float[]>(static_cast<float*>(memory), [](float* p) { std::free(p); });
 }
 
+// The first row of tile 'i' of 'tiles' over rows [r0, r1): the tiles differ by at most one row,
+// so a block never ends in a tile of one or two rows (too few independent FMA chains to keep the
+// pipes busy: a one-row AVX-512 tile runs at about a quarter of a full one's rate).
+int tile_start(int r0, int r1, int tiles, int i) { return r0 + (r1 - r0) * i / tiles; }
+
 // The epilogue of an empty product (in() == 0) on columns [begin, end) of 'y'.
 void finish_without_depth(const GemmEpilogue& epilogue, int rows, int begin, int end, float* y,
                           std::size_t y_stride) {
@@ -147,6 +152,7 @@ void PackedMatrix::multiply(const GemmInput& x, int begin, int end, float* y, st
   // sequentially, and a depth block of it stays in L1 while every row tile passes over it.
   for (int r0 = 0; r0 < rows; r0 += row_block) {
     const int r1 = std::min(rows, r0 + row_block);
+    const int tiles = (r1 - r0 + tile_rows - 1) / tile_rows;
     for (int p = first_panel; p < last_panel; ++p) {
       const int column = p * kGemmPanelColumns;
       const int first = std::max(begin, column) - column;
@@ -158,11 +164,13 @@ void PackedMatrix::multiply(const GemmInput& x, int begin, int end, float* y, st
         const float* a =
             x.data + static_cast<std::size_t>(k0 / segment) * x.segment_stride + offset;
         const bool last = k0 + depth == in_;
-        for (int r = r0; r < r1; r += tile_rows) {
+        for (int i = 0; i < tiles; ++i) {
+          const int r = tile_start(r0, r1, tiles, i);
           kernel_.tile(GemmTile{a + r * x.row_stride, x.row_stride,
                                 panel(p) + static_cast<size_t>(k0) * kGemmPanelColumns, depth,
-                                std::min(tile_rows, r1 - r), y + r * y_stride + column, y_stride,
-                                first, count, k0 > 0 || epilogue.accumulate, last ? bias : nullptr,
+                                tile_start(r0, r1, tiles, i + 1) - r, y + r * y_stride + column,
+                                y_stride, first, count, k0 > 0 || epilogue.accumulate,
+                                last ? bias : nullptr,
                                 last ? epilogue.activation : Activation::kNone});
         }
         k0 += depth;
@@ -185,6 +193,7 @@ void PackedMatrix::multiply(const IndirectInput& x, int begin, int end, float* y
   const int block_taps = slices > 1 ? 1 : (x.taps + tap_blocks - 1) / tap_blocks;
   for (int r0 = 0; r0 < x.row_count; r0 += row_block) {
     const int r1 = std::min(x.row_count, r0 + row_block);
+    const int tiles = (r1 - r0 + tile_rows - 1) / tile_rows;
     for (int p = begin / kGemmPanelColumns; p * kGemmPanelColumns < end; ++p) {
       const int column = p * kGemmPanelColumns;
       const int first = std::max(begin, column) - column;
@@ -196,12 +205,13 @@ void PackedMatrix::multiply(const IndirectInput& x, int begin, int end, float* y
           const int depth = std::min(slice, x.channels - c0);
           const int k0 = t0 * x.channels + c0;
           const bool last = k0 + taps * depth == in_;
-          for (int r = r0; r < r1; r += tile_rows) {
+          for (int i = 0; i < tiles; ++i) {
+            const int r = tile_start(r0, r1, tiles, i);
             GemmTile tile{nullptr,
                           0,
                           panel(p) + static_cast<size_t>(k0) * kGemmPanelColumns,
                           depth,
-                          std::min(tile_rows, r1 - r),
+                          tile_start(r0, r1, tiles, i + 1) - r,
                           y + r * y_stride + column,
                           y_stride,
                           first,
