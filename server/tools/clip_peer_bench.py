@@ -167,6 +167,7 @@ def main():
     work.mkdir(parents=True, exist_ok=True)
     ours_bin = Path(args.build) / "tests/bench/clip_peer_bench"
     results, loads = [], []
+    load_at_start = os.getloadavg()[0]
     rng = np.random.default_rng(7)
     for name in args.models.split(","):
         model, weights, onnx = export_models(name, work)
@@ -204,7 +205,8 @@ def main():
                        if l.startswith("Model name")), "?")
     load = os.getloadavg()
     print(f"\nCPU: {model_name}; {args.threads} thread(s), pinned: "
-          f"{sorted(os.sched_getaffinity(0))}; load average at the end {load[0]:.1f}; "
+          f"{sorted(os.sched_getaffinity(0))}; load average {load_at_start:.1f} at the start, "
+          f"{load[0]:.1f} at the end; "
           f"ours' kernels: {loads[0]['ours']['simd']}; medians of {results[0]['runs']} runs\n")
     print("| row | ours ms | ORT ms | torch ms | ours/ORT | ours/torch | ours/ORT wall "
           "| agree (max diff) |")
