@@ -188,8 +188,9 @@ void PackedMatrix::multiply(const IndirectInput& x, int begin, int end, float* y
   // A block is 'block_taps' whole taps, or one tap's channels cut into equal slices.
   const int slices = (x.channels + kDepthBlock - 1) / kDepthBlock;
   const int slice = (x.channels + slices - 1) / slices;
-  const int tap_blocks =
-      (x.taps + std::max(1, kDepthBlock / x.channels) - 1) / std::max(1, kDepthBlock / x.channels);
+  const int most_taps = std::max(1, kDepthBlock / x.channels);  // Per block.
+  const int tap_blocks = (x.taps + most_taps - 1) / most_taps;
+  // 9 taps of 64 channels run as 3 x 3 taps, not 4 + 4 + 1 (as segments are split evenly).
   const int block_taps = slices > 1 ? 1 : (x.taps + tap_blocks - 1) / tap_blocks;
   for (int r0 = 0; r0 < x.row_count; r0 += row_block) {
     const int r1 = std::min(x.row_count, r0 + row_block);
