@@ -38,6 +38,11 @@ std::shared_ptr<float[]> allocate_zeroed(std::size_t count) {
   return std::shared_ptr<float[]>(static_cast<float*>(memory), [](float* p) { std::free(p); });
 }
 
+// The first row of tile 'i' of 'tiles' over rows [r0, r1): the tiles differ by at most one row,
+// so a block never ends in a tile of one or two rows (too few independent FMA chains to keep the
+// pipes busy: a one-row AVX-512 tile runs at about a quarter of a full one's rate).
+int tile_start(int r0, int r1, int tiles, int i) { return r0 + (r1 - r0) * i / tiles; }
+
 // The epilogue of an empty product (in() == 0) on columns [begin, end) of 'y'.
 void finish_without_depth(const GemmEpilogue& epilogue, int rows, int begin, int end, float* y,
                           std::size_t y_stride) {
@@ -147,6 +152,7 @@ void PackedMatrix::multiply(const GemmInput& x, int begin, int end, float* y, st
   // sequentially, and a depth block of it stays in L1 while every row tile passes over it.
   for (int r0 = 0; r0 < rows; r0 += row_block) {
     const int r1 = std::min(rows, r0 + row_block);
+    const int tiles = (r1 - r0 + tile_rows - 1) / tile_rows;
     for (int p = first_panel; p < last_panel; ++p) {
       const int column = p * kGemmPanelColumns;
       const int first = std::max(begin, column) - column;
@@ -158,14 +164,69 @@ void PackedMatrix::multiply(const GemmInput& x, int begin, int end, float* y, st
         const float* a =
             x.data + static_cast<std::size_t>(k0 / segment) * x.segment_stride + offset;
         const bool last = k0 + depth == in_;
-        for (int r = r0; r < r1; r += tile_rows) {
+        for (int i = 0; i < tiles; ++i) {
+          const int r = tile_start(r0, r1, tiles, i);
           kernel_.tile(GemmTile{a + r * x.row_stride, x.row_stride,
                                 panel(p) + static_cast<size_t>(k0) * kGemmPanelColumns, depth,
-                                std::min(tile_rows, r1 - r), y + r * y_stride + column, y_stride,
-                                first, count, k0 > 0 || epilogue.accumulate, last ? bias : nullptr,
+                                tile_start(r0, r1, tiles, i + 1) - r, y + r * y_stride + column,
+                                y_stride, first, count, k0 > 0 || epilogue.accumulate,
+                                last ? bias : nullptr,
                                 last ? epilogue.activation : Activation::kNone});
         }
         k0 += depth;
+      }
+    }
+  }
+}
+
+void PackedMatrix::multiply(const IndirectInput& x, int begin, int end, float* y,
+                            std::size_t y_stride, const GemmEpilogue& epilogue) const {
+  assert(0 <= begin && begin <= end && end <= out_);
+  assert(x.taps * x.channels == in_ && in_ > 0);
+  const int tile_rows = kernel_.max_rows;
+  const int row_block = std::max(1, kRowBlockRows / tile_rows) * tile_rows;
+  // A block is 'block_taps' whole taps, or one tap's channels cut into equal slices.
+  const int slices = (x.channels + kDepthBlock - 1) / kDepthBlock;
+  const int slice = (x.channels + slices - 1) / slices;
+  const int most_taps = std::max(1, kDepthBlock / x.channels);  // Per block.
+  const int tap_blocks = (x.taps + most_taps - 1) / most_taps;
+  // 9 taps of 64 channels run as 3 x 3 taps, not 4 + 4 + 1 (as segments are split evenly).
+  const int block_taps = slices > 1 ? 1 : (x.taps + tap_blocks - 1) / tap_blocks;
+  for (int r0 = 0; r0 < x.row_count; r0 += row_block) {
+    const int r1 = std::min(x.row_count, r0 + row_block);
+    const int tiles = (r1 - r0 + tile_rows - 1) / tile_rows;
+    for (int p = begin / kGemmPanelColumns; p * kGemmPanelColumns < end; ++p) {
+      const int column = p * kGemmPanelColumns;
+      const int first = std::max(begin, column) - column;
+      const int count = std::min(end, column + kGemmPanelColumns) - column - first;
+      const float* bias = epilogue.bias != nullptr ? epilogue.bias + column : nullptr;
+      for (int t0 = 0; t0 < x.taps; t0 += block_taps) {
+        const int taps = std::min(block_taps, x.taps - t0);
+        for (int c0 = 0; c0 < x.channels; c0 += slice) {
+          const int depth = std::min(slice, x.channels - c0);
+          const int k0 = t0 * x.channels + c0;
+          const bool last = k0 + taps * depth == in_;
+          for (int i = 0; i < tiles; ++i) {
+            const int r = tile_start(r0, r1, tiles, i);
+            GemmTile tile{nullptr,
+                          0,
+                          panel(p) + static_cast<size_t>(k0) * kGemmPanelColumns,
+                          depth,
+                          tile_start(r0, r1, tiles, i + 1) - r,
+                          y + r * y_stride + column,
+                          y_stride,
+                          first,
+                          count,
+                          k0 > 0 || epilogue.accumulate,
+                          last ? bias : nullptr,
+                          last ? epilogue.activation : Activation::kNone};
+            tile.indirection = x.rows + static_cast<std::size_t>(r) * x.taps + t0;
+            tile.indirection_stride = static_cast<std::size_t>(x.taps);
+            tile.taps = taps;
+            tile.channel = c0;
+            kernel_.tile(tile);
+          }
+        }
       }
     }
   }

@@ -42,14 +42,17 @@ std::string describe(const Shape& s, SimdLevel level, int threads) {
          " padding " + std::to_string(s.padding) + ", " + std::to_string(threads) + " threads";
 }
 
-// Every path of apply(Conv2d) (1x1 as a plain GEMM, wide stride-1 convolutions as shifted-row
-// GEMMs, the rest through im2col) equals the definition on every kernel this CPU can run:
-// odd sizes, channel counts off the tile and panel widths, more channels than a depth block.
+// Both paths of apply(Conv2d) (1x1 as a plain GEMM, the rest as an indirect GEMM over the taps)
+// equal the definition on every kernel this CPU can run: odd sizes, channel counts off the tile
+// and panel widths, more channels than a depth block (one tap cut into slices), fewer (several
+// taps per block), stride 2, and images narrower than the kernel's reach.
 TEST(ClipConvTest, EveryPathMatchesTheDefinition) {
   const Shape shapes[] = {
       {20, 18, 8, 5, 3, 1, 1},    {17, 33, 13, 40, 3, 1, 1}, {32, 32, 100, 33, 3, 1, 1},
       {16, 16, 300, 64, 3, 1, 1}, {7, 7, 64, 70, 3, 1, 1},   {12, 40, 9, 20, 5, 1, 2},
-      {21, 19, 3, 16, 3, 2, 1},   {9, 11, 40, 96, 1, 1, 0},  {18, 36, 16, 7, 3, 1, 0}};
+      {21, 19, 3, 16, 3, 2, 1},   {9, 11, 40, 96, 1, 1, 0},  {18, 36, 16, 7, 3, 1, 0},
+      {14, 14, 520, 40, 3, 1, 1}, {3, 2, 24, 33, 3, 1, 1},   {10, 9, 70, 64, 3, 2, 1},
+      {6, 5, 32, 32, 1, 2, 0}};
   for (const SimdLevel level : {SimdLevel::kScalar, SimdLevel::kAvx2, SimdLevel::kAvx512}) {
     if (!simd_level_supported(level)) continue;
     for (const Shape& s : shapes) {
@@ -59,7 +62,8 @@ TEST(ClipConvTest, EveryPathMatchesTheDefinition) {
       const Conv2d conv{{PackedMatrix(weight, level), bias}, s.in, s.kernel, s.stride, s.padding};
       const FeatureMap x{s.height, s.width, RowMatrix::Random(s.height * s.width, s.in)};
       for (const int threads : {1, 2}) {
-        const FeatureMap y = apply(conv, x, threads);
+        ClipThreadPool pool(threads);
+        const FeatureMap y = apply(conv, x, pool);
         const int out_height = (s.height + 2 * s.padding - s.kernel) / s.stride + 1;
         const int out_width = (s.width + 2 * s.padding - s.kernel) / s.stride + 1;
         ASSERT_EQ(y.height, out_height) << describe(s, level, threads);
@@ -69,7 +73,7 @@ TEST(ClipConvTest, EveryPathMatchesTheDefinition) {
         const float tolerance = 1e-5f + 1e-7f * static_cast<float>(taps * s.in);
         EXPECT_LE((y.pixels - expected).cwiseAbs().maxCoeff(), tolerance)
             << describe(s, level, threads);
-        const FeatureMap rectified = apply(conv, x, threads, true);
+        const FeatureMap rectified = apply(conv, x, pool, true);
         EXPECT_LE((rectified.pixels - expected.cwiseMax(0.0f)).cwiseAbs().maxCoeff(), tolerance)
             << "relu, " << describe(s, level, threads);
       }
@@ -92,7 +96,8 @@ TEST(ClipConvTest, ResidualReluAddsTheShortcutBeforeTheRelu) {
           ((x.pixels * weight.transpose()).rowwise() + conv.linear.bias + residual.pixels)
               .cwiseMax(0.0f);
       for (const int threads : {1, 2}) {
-        const FeatureMap y = apply_residual_relu(conv, x, residual, threads);
+        ClipThreadPool pool(threads);
+        const FeatureMap y = apply_residual_relu(conv, x, residual, pool);
         EXPECT_LE((y.pixels - expected).cwiseAbs().maxCoeff(),
                   1e-5f + 1e-7f * static_cast<float>(in))
             << simd_level_name(level) << ": " << in << " -> " << out << ", " << threads
