@@ -1,6 +1,7 @@
 #include "core/perception/clip/clip_detector.h"
 
 #include <algorithm>
+#include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 #include <utility>
@@ -45,6 +46,10 @@ void ClipDetectorOptions::validate() const {
                  relative_threshold, "in (0, 1)");
   checks.require(min_peak_similarity >= -1.0 && min_peak_similarity <= 1.0, "min_peak_similarity",
                  min_peak_similarity, "in [-1, 1]");
+  checks.require(score_midpoint >= -1.0 && score_midpoint <= 1.0, "score_midpoint", score_midpoint,
+                 "in [-1, 1]");
+  checks.require(std::isfinite(score_slope) && score_slope > 0.0, "score_slope", score_slope,
+                 "> 0");
   if (prompt.find("{}") == std::string::npos) {
     checks.fail("prompt", "\"" + prompt + "\" has no {} for the phrase");
   }
@@ -103,7 +108,10 @@ std::optional<Detection> similarity_to_box(const cv::Mat& similarity, cv::Size f
   detection.v_min = stats.at<int>(best, cv::CC_STAT_TOP);
   detection.u_max = detection.u_min + stats.at<int>(best, cv::CC_STAT_WIDTH) - 1;
   detection.v_max = detection.v_min + stats.at<int>(best, cv::CC_STAT_HEIGHT) - 1;
-  detection.score = std::clamp(cv::mean(upsampled, labels == best)[0], 0.0, 1.0);
+  // Not the region's mean similarity: the region is cut at the middle of the map's range, so its
+  // mean sits far below the trained presence level (0.0-0.2 for a coffee table in plain view)
+  // and no mission threshold on the probability scale would ever be met.
+  detection.score = 1.0 / (1.0 + std::exp(-options.score_slope * (high - options.score_midpoint)));
   return detection;
 }
 

@@ -21,6 +21,12 @@ struct ClipDetectorOptions {
   // No detection when the best cell's cosine similarity to the text is below this. In [-1, 1];
   // the default -1 always returns the best region.
   double min_peak_similarity = -1.0;
+  // A box's score is sigmoid(score_slope * (peak - score_midpoint)) of its peak cell's cosine
+  // similarity: the dense objective the shipped model was trained with (docs/sim_clip_model.md),
+  // so 0.5 is the trained presence level and scores compare with a mission's
+  // min_detection_score (a probability, as the simulated detector's). Midpoint in [-1, 1].
+  double score_midpoint = 0.3;
+  double score_slope = 10.0;  // > 0.
 
   // Throws std::invalid_argument naming the first field out of its range.
   void validate() const;
@@ -49,8 +55,9 @@ class ClipDetector : public Detector {
 };
 
 // The box of the largest connected region of 'similarity' (a CV_32F cell map) upsampled
-// bilinearly to 'frame_size', thresholded as 'options' says; its score is the region's mean
-// similarity clamped to [0, 1]. std::nullopt when the peak is below options.min_peak_similarity.
+// bilinearly to 'frame_size', thresholded as 'options' says; its score is the peak's similarity
+// calibrated by options.score_midpoint and score_slope, in (0, 1). std::nullopt when the peak is
+// below options.min_peak_similarity.
 std::optional<Detection> similarity_to_box(const cv::Mat& similarity, cv::Size frame_size,
                                            const ClipDetectorOptions& options);
 

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <memory>
 #include <opencv2/imgproc.hpp>
 #include <string>
@@ -125,6 +126,26 @@ TEST(ClipDetectorTest, BoxIsTheLargestRegionAboveTheThreshold) {
   ClipDetectorOptions strict;
   strict.min_peak_similarity = 0.95;
   EXPECT_FALSE(similarity_to_box(map, cv::Size(40, 40), strict).has_value());
+}
+
+// The score is the peak's similarity on the dense objective's sigmoid, so a mission's
+// probability threshold (0.5) means the trained presence level (0.3), whatever the region's
+// mean: a weak-but-present object scores above 0.5, an absent one below.
+TEST(ClipDetectorTest, ScoreIsThePeaksCalibratedSimilarityNotTheRegionsMean) {
+  cv::Mat map(4, 4, CV_32F, cv::Scalar(-0.2f));
+  map.at<float>(1, 1) = 0.35f;  // Peak just above presence; the region's mean is far below.
+  map.at<float>(1, 2) = 0.1f;
+  const std::optional<Detection> present = similarity_to_box(map, cv::Size(40, 40), {});
+  ASSERT_TRUE(present.has_value());
+  EXPECT_NEAR(present->score, 1.0 / (1.0 + std::exp(-10.0 * (0.35 - 0.3))), 1e-6);
+  EXPECT_GT(present->score, 0.5);
+  map.at<float>(1, 1) = 0.25f;
+  const std::optional<Detection> absent = similarity_to_box(map, cv::Size(40, 40), {});
+  ASSERT_TRUE(absent.has_value());  // min_peak_similarity -1 returns every best region ...
+  EXPECT_LT(absent->score, 0.5);    // ... but below the presence level it scores below 0.5.
+  ClipDetectorOptions bad;
+  bad.score_slope = 0.0;
+  EXPECT_THROW(bad.validate(), std::invalid_argument);
 }
 
 TEST(ClipDetectorTest, TinyModelsGiveDeterministicBoxesInsideTheFrame) {
