@@ -22,17 +22,20 @@ using std::chrono::seconds;
 // graph is explored in-process with CLIP (`vlpg-nav explore --perception clip`) and the robot
 // plans in a saved map of the house (--known-map), as one localizing in an earlier SLAM map.
 constexpr bool kExplorationsEndpoint = true;
-// Flip once a service mission finds kMission with the shipped model: then it must end
-// "succeeded" with the object in view. Today `serve` aborts "view the coffee table" after all
-// its viewpoints on this graph with the in-process simulated robot too (`--robot sim`), while
-// `vlpg-nav eval` succeeds on the same graph: the gap is between the service's mission and
-// eval's, not in the link or the detection worker (JPEG frames score as the painted ones do).
+// Flip once every run's mission must end "succeeded" with the object in view. A mission that
+// reaches a viewpoint or sees the object must already (below): before MaskCLIP boxes were scored
+// on the probability scale no CLIP mission could confirm one (tests/api/clip_mission_test.cc).
+// Left false because 2 of 5 runs never got there: from where the robot's exploration ended
+// (e.g. (3.2, 9.0) in a bedroom) the navigator made no progress towards the viewpoint by the
+// start in the robot's own map ("no progress ... giving the viewpoint up" after 30 s), and local
+// search then had no viewpoint to offer in that map. Navigation, not the mission's perception.
 constexpr bool kServiceMissionFindsIt = false;
 // The in-process exploration's length: tests/server/cli/clip_path_test.cc's, after which the
 // shipped model finds kMission; the robot's own exploration (the endpoint) gets 120 s.
 constexpr double kExploreRobotSeconds = kExplorationsEndpoint ? 120.0 : 60.0;
-// With the shipped model (under-trained, docs/sim_clip_model.md) "coffee table" is found after
-// this exploration (tests/server/cli/clip_path_test.cc); "stove" is not yet.
+// Found and confirmed after the robot's 120 s exploration. Not "stove": that exploration sees
+// ~26 m^2 around the hallway and living room (18 frontiers left) and never the kitchen, so
+// "stove" ends at once, "not found in the graph".
 constexpr char kMission[] = "view the coffee table";
 const std::string kWorld = std::string(VLPG_SOURCE_DIR) + "/server/worlds/two_bedroom_house";
 constexpr double kRobotRate = 2.0;  // Robot seconds per wall second.
@@ -107,6 +110,7 @@ TEST(PixelsOnlyRobotTest, ServerSideDetectionFindsAnObjectForARobotWithPixelsOnl
     ASSERT_EQ(started.status, 202u) << started.body;
     const json done = wait_for_end(client, "/api/v1/explorations/" + started.json()["id"].dump(),
                                    seconds(static_cast<long>(kExploreRobotSeconds)));
+    std::cout << "exploration " << done["progress"].dump() << "\n";
     const std::size_t nodes_added = done["progress"]["nodes_added"].get<std::size_t>();
     EXPECT_GT(nodes_added, 10u) << done.dump(2);
     // The graph grew from the robot's frames only (the database was empty).
@@ -119,7 +123,21 @@ TEST(PixelsOnlyRobotTest, ServerSideDetectionFindsAnObjectForARobotWithPixelsOnl
       wait_for_end(client, "/api/v1/missions/" + accepted.json()["id"].dump(), seconds(150));
   // The mission ran on the graph's viewpoints to its end.
   ASSERT_TRUE(done["result"].is_object()) << done.dump(2) << server.log_text();
-  EXPECT_GE(done["result"]["clusters_tried"].get<int>(), 1) << done.dump(2);
+  std::cout << "mission " << done["state"] << ": " << done["result"]["summary"] << " in "
+            << done["result"]["duration_s"] << " s\n";
+  const json events =
+      client.get("/api/v1/missions/" + accepted.json()["id"].dump() + "/events?limit=200").json();
+  bool arrived = false;  // At a viewpoint, or the object seen on the way.
+  for (const json& e : events.value("events", json::array())) {
+    const json& p = e["payload"];
+    std::cout << "  " << p.value("stamp", 0.0) << " " << p.value("message", std::string()) << "\n";
+    arrived = arrived || p.value("phase", std::string()) == "look" ||
+              p.value("type", std::string()) == "detected";
+  }
+  if (arrived) {
+    EXPECT_EQ(done["state"], "succeeded") << done.dump(2);
+    EXPECT_TRUE(done["result"]["in_view"].get<bool>()) << done.dump(2);
+  }
   if (kServiceMissionFindsIt) {
     EXPECT_EQ(done["state"], "succeeded") << done.dump(2) << server.log_text();
     EXPECT_TRUE(done["result"]["in_view"].get<bool>()) << done.dump(2);
