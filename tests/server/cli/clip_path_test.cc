@@ -51,7 +51,10 @@ TEST(ClipPathTest, ExploresPartOfTheHouseAndFindsAnObjectWithAMission) {
   const std::vector<EpisodeRecord> records = run_eval(eval, progress);
   ASSERT_EQ(records.size(), 1u) << progress.str();
   EXPECT_TRUE(records[0].success) << records[0].outcome << "\n" << progress.str();
-  EXPECT_EQ(records[0].outcome, "succeeded");  // The mission itself confirmed a detection.
+  EXPECT_EQ(records[0].outcome, "succeeded");
+  // The mission itself confirmed a detection: eval's success reads only the end pose, which an
+  // aborted mission can also end on (MaskCLIP scores once never reached min_detection_score).
+  EXPECT_TRUE(records[0].pixel_error_px.has_value()) << "no detection confirmed";
 }
 
 }  // namespace
