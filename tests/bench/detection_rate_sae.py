@@ -21,7 +21,8 @@ import urllib.request
 SOURCE = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 WORLD = os.path.join(SOURCE, "server/worlds/two_bedroom_house")
 # Hallway poses (x, y, theta): the house's hallway runs east-west at y 5.5-6.9.
-STARTS = ["1.5,6.2,0", "8.0,6.2,3.14"][: int(os.environ.get("VLPG_BENCH_STARTS", "2"))]
+STARTS = ["1.5,6.2,0", "8.0,6.2,3.14", "4.5,6.2,1.57"][
+    : int(os.environ.get("VLPG_BENCH_STARTS", "3"))]
 
 
 def request(port, method, path, body=None):
@@ -102,16 +103,19 @@ def main():
                                       args.out)
                 r = m.get("result") or {}
                 rows.append((rate, obj, start, m["state"], r.get("sae") or 0.0,
-                             r.get("duration_s"), r.get("replans"), detect_s))
+                             r.get("duration_s"), r.get("replans"), detect_s,
+                             bool(r.get("in_view"))))
                 print(*rows[-1], sep="\t", flush=True)
-    print("\n| detection_rate_hz | missions | succeeded | mean SAE | mean robot time, s |")
-    print("|---|---|---|---|---|")
+    # "succeeded" is the mission's verdict; "in view" the simulator's truth at its end pose.
+    print("\n| detection_rate_hz | missions | succeeded | in view | mean SAE | mean robot time, s |")
+    print("|---|---|---|---|---|---|")
     for rate in sorted({r[0] for r in rows}):
         sel = [r for r in rows if r[0] == rate]
         ok = sum(r[3] == "succeeded" for r in sel)
+        seen = sum(r[8] for r in sel)
         sae = sum(r[4] for r in sel) / len(sel)
         t = sum(r[5] or 0.0 for r in sel) / len(sel)
-        print(f"| {rate:g} | {len(sel)} | {ok} | {sae:.3f} | {t:.1f} |")
+        print(f"| {rate:g} | {len(sel)} | {ok} | {seen} | {sae:.3f} | {t:.1f} |")
 
 
 if __name__ == "__main__":
