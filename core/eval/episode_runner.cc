@@ -10,12 +10,12 @@
 #include "core/eval/sae.h"
 #include "core/geometry/angle.h"
 #include "core/graph/viewpoint_query.h"
+#include "core/nav/detection_approach.h"
 #include "core/nav/exploration_controller.h"
 #include "core/nav/mission_controller.h"
 #include "core/options/option_checks.h"
 #include "core/perception/detection.h"
 #include "core/perception/query_prompt.h"
-#include "core/planning/centering/bbox_depth.h"
 #include "core/sim/column_camera.h"
 #include "core/sim/sim_camera_view.h"
 #include "core/sim/sim_detector.h"
@@ -221,16 +221,9 @@ EpisodeRunner::Outcome EpisodeRunner::run_frontier(const EpisodeSpec& spec,
   if (!found) return out;
 
   // Approach the detection: the object point at the box centre's bearing and map range.
-  const CameraModel model(ro.camera);
   const auto& [detection, estimated] = *found;
-  const double u = box_centre_u(detection);
-  const double bearing = estimated.theta + model.bearing_of_column(u);
-  const double range =
-      bbox_range(scenario.world.map, estimated, u, model).value_or(ro.camera.max_range_m);
-  const Eigen::Vector2d dir(std::cos(bearing), std::sin(bearing));
-  const Eigen::Vector2d at =
-      estimated.translation() + std::max(0.0, range - options_.approach_distance_m) * dir;
-  const Pose2 approach{at.x(), at.y(), bearing};
+  const Pose2 approach = detection_approach(scenario.world.map, estimated, detection,
+                                            CameraModel(ro.camera), options_.approach_distance_m);
 
   SimulatedRobotOptions after = ro;
   after.slam = false;  // The approach plans in the prior map, as the VLPG methods do.

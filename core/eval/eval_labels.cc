@@ -13,12 +13,13 @@ struct MethodLabel {
   std::string_view display;
 };
 
-constexpr std::array<MethodLabel, 5> kMethods = {{
+constexpr std::array<MethodLabel, 6> kMethods = {{
     {"frontier", "Frontier (Baseline 1)"},
     {"vlpg", "VLPG (Baseline 2)"},
     {"vlpg_centering", "VLPG + centering (Baseline 3)"},
     {"vlpg_nav", "VLPG-Nav (paper)"},
     {"vlpg_nav_fallback", "VLPG-Nav + next cluster (ours)"},
+    {"vlpg_nav_search", "VLPG-Nav + next cluster + search (ours)"},
 }};
 
 constexpr std::array<std::string_view, 5> kPerturbations = {"nominal", "occluded", "displaced",

@@ -14,6 +14,8 @@ std::string_view to_string(EvalMethod method) {
       return "vlpg_nav";
     case EvalMethod::kVlpgNavFallback:
       return "vlpg_nav_fallback";
+    case EvalMethod::kVlpgNavSearch:
+      return "vlpg_nav_search";
   }
   return "unknown";
 }
@@ -23,8 +25,14 @@ std::vector<EvalMethod> all_methods() {
           EvalMethod::kVlpgNav, EvalMethod::kVlpgNavFallback};
 }
 
+std::vector<EvalMethod> known_methods() {
+  std::vector<EvalMethod> methods = all_methods();
+  methods.push_back(EvalMethod::kVlpgNavSearch);
+  return methods;
+}
+
 std::optional<EvalMethod> parse_method(std::string_view name) {
-  for (EvalMethod m : all_methods()) {
+  for (EvalMethod m : known_methods()) {
     if (to_string(m) == name) return m;
   }
   return std::nullopt;
@@ -33,8 +41,10 @@ std::optional<EvalMethod> parse_method(std::string_view name) {
 MissionOptions mission_options_for(EvalMethod method, const MissionOptions& base) {
   MissionOptions o = base;
   o.centering = method != EvalMethod::kFrontier && method != EvalMethod::kVlpg;
-  o.local_search = method == EvalMethod::kVlpgNav || method == EvalMethod::kVlpgNavFallback;
-  o.next_cluster_fallback = method == EvalMethod::kVlpgNavFallback;
+  const bool ours = method == EvalMethod::kVlpgNavFallback || method == EvalMethod::kVlpgNavSearch;
+  o.local_search = method == EvalMethod::kVlpgNav || ours;
+  o.next_cluster_fallback = ours;
+  o.search_unknown = method == EvalMethod::kVlpgNavSearch;
   return o;
 }
 

@@ -239,6 +239,10 @@ bool ExplorationController::is_blacklisted(const Eigen::Vector2d& p) const {
   });
 }
 
+void ExplorationController::mark_seen(const Pose2& camera_pose) {
+  coverage_.mark(robot_.occupancy(), robot_.occupancy_version(), camera_pose, robot_.now_s());
+}
+
 void ExplorationController::cancel(const std::string& reason) {
   if (done_) return;
   finish(ExplorationStop::kCanceled, reason);

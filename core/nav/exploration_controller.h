@@ -41,6 +41,10 @@ class ExplorationController {
   bool tick();
   // Stops the robot and ends exploration (kCanceled) with 'reason'; no-op once ended.
   void cancel(const std::string& reason);
+  // Marks what a camera at 'camera_pose' saw of the robot's current map as seen, so camera
+  // coverage looks elsewhere (views taken before, e.g. a VLPG's nodes). A later map of another
+  // size or origin forgets it, as it forgets what the robot saw.
+  void mark_seen(const Pose2& camera_pose);
 
   bool done() const { return done_; }
   ExplorationProgress progress() const;

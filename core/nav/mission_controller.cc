@@ -28,12 +28,13 @@ Pose2 search_centre(const Pose2& viewpoint, double range_m) {
 
 MissionController::MissionController(MissionContext context, Robot& robot,
                                      std::string object_phrase, const MissionOptions& options,
-                                     EventSink sink)
+                                     EventSink sink, GraphViews graph_views)
     : context_(context),
       robot_(robot),
       object_(std::move(object_phrase)),
       options_(validated(options)),
       sink_(std::move(sink)),
+      graph_views_(std::move(graph_views)),
       camera_(options.camera),
       navigator_(robot, options_.navigation) {
   if (object_.empty()) throw std::invalid_argument("MissionController: empty object phrase");
@@ -55,8 +56,8 @@ void MissionController::start() {
   const std::vector<float> other = context_.encoder->encode_text(other_prompt());
   ViewpointQueryResult r = query.run(*context_.graph, {context_.encoder->id(), prompt, other});
   if (r.clusters.empty()) {
-    finish(MissionState::kAborted, MissionFailure::kNotFound,
-           "\"" + object_ + "\" not found in the graph");
+    const std::string why = "\"" + object_ + "\" not found in the graph";
+    if (!start_search(why)) finish(MissionState::kAborted, MissionFailure::kNotFound, why);
     return;
   }
   begin(std::move(r.clusters));
@@ -66,8 +67,8 @@ void MissionController::start_with_clusters(std::vector<ViewpointCluster> cluste
   result_.state = MissionState::kExecuting;
   set_phase(MissionPhase::kQuery, "querying the VLPG for \"" + object_ + "\"");
   if (clusters.empty()) {
-    finish(MissionState::kAborted, MissionFailure::kNotFound,
-           "\"" + object_ + "\" not found in the graph");
+    const std::string why = "\"" + object_ + "\" not found in the graph";
+    if (!start_search(why)) finish(MissionState::kAborted, MissionFailure::kNotFound, why);
     return;
   }
   begin(std::move(clusters));
@@ -97,7 +98,8 @@ bool MissionController::tick() {
   if (done()) return false;
   if (robot_.now_s() - start_s_ >= options_.max_duration_s) {
     finish(MissionState::kAborted, MissionFailure::kTimeout,
-           "not found within " + std::to_string(static_cast<int>(options_.max_duration_s)) + " s");
+           "not found within " + std::to_string(static_cast<int>(options_.max_duration_s)) + " s" +
+               (unknown_ ? "; " + search_summary() : ""));
     return false;
   }
   const UnicycleState state = robot_.state();
@@ -120,6 +122,9 @@ bool MissionController::tick() {
       break;
     case MissionPhase::kCenter:
       tick_center(state, seen);
+      break;
+    case MissionPhase::kSearch:
+      tick_search(seen);
       break;
     default:
       break;
@@ -212,6 +217,10 @@ void MissionController::tick_center(const UnicycleState& state, const RobotObser
 void MissionController::handle_miss(const Pose2& pose_seen) {
   robot_.stop();
   consecutive_ = 0;
+  if (unknown_) {
+    resume_search("the " + object_ + " was not confirmed at the approach");
+    return;
+  }
   if (options_.local_search) {
     if (!search_) {
       const ViewpointCluster& c = clusters_[cluster_];
@@ -235,9 +244,9 @@ void MissionController::handle_miss(const Pose2& pose_seen) {
     }
   }
   if (try_next_cluster()) return;
-  finish(MissionState::kAborted, MissionFailure::kNotFound,
-         "the " + object_ + " was not found at " + std::to_string(result_.viewpoints.size()) +
-             " viewpoint(s)");
+  const std::string why = "the " + object_ + " was not found at " +
+                          std::to_string(result_.viewpoints.size()) + " viewpoint(s)";
+  if (!start_search(why)) finish(MissionState::kAborted, MissionFailure::kNotFound, why);
 }
 
 bool MissionController::try_next_cluster() {
@@ -310,6 +319,8 @@ void MissionController::emit(MissionEventKind kind, const std::string& message) 
   event.goal = goal_;
   if (kind == MissionEventKind::kPhase && phase_ == MissionPhase::kNavigate) {
     event.path = navigator_.path();
+  } else if (unknown_ && phase_ == MissionPhase::kSearch) {
+    event.path = unknown_->path();
   }
   if (kind == MissionEventKind::kDetected) event.detection = last_detection_;
   if (search_ && (kind == MissionEventKind::kReplan || kind == MissionEventKind::kAborted)) {

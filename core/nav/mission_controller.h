@@ -13,6 +13,7 @@
 #include "core/nav/goal_navigator.h"
 #include "core/nav/mission_options.h"
 #include "core/nav/mission_types.h"
+#include "core/nav/object_search.h"
 #include "core/nav/robot.h"
 #include "core/perception/encoder.h"
 #include "core/planning/centering/object_centering.h"
@@ -31,17 +32,24 @@ struct MissionContext {
 
 // The mission state machine over a Robot (paper Fig. 1-a): initial viewpoint from the VLPG,
 // navigate (GoalNavigator: Theta* + MPEPC local planner, arriving at the heading), detect, centre;
-// or, not in view, local search and navigate again; optionally the next-ranked cluster; success, or
-// aborted with a reason. Driven by tick() once per control period from one thread; every transition
-// is a MissionEvent, the first one when start*() is called (accepting a mission is the caller's: a
-// service accepts and queues it before a controller exists), the last one carrying the result.
+// or, not in view, local search and navigate again; optionally the next-ranked cluster; optionally,
+// when the graph does not know the object, a search where it has no views (ObjectSearch) and
+// the approach to what the detector saw; success, or aborted with a reason. Driven by tick() once
+// per control period from one thread; every transition is a MissionEvent, the first one when
+// start*() is called (accepting a mission is the caller's: a service accepts and queues it before a
+// controller exists), the last one carrying the result.
 class MissionController {
  public:
   using EventSink = std::function<void(const MissionEvent&)>;
+  // The camera poses of the graph's views, read when a search for an object the graph does not
+  // know starts (MissionOptions::search_unknown): a service reads its live graph under its own
+  // lock. Empty: the poses of the context's graph's nodes, if there is a graph.
+  using GraphViews = std::function<std::vector<Pose2>()>;
 
   // Throws std::invalid_argument for bad 'options' or an empty 'object_phrase'.
   MissionController(MissionContext context, Robot& robot, std::string object_phrase,
-                    const MissionOptions& options, EventSink sink = {});
+                    const MissionOptions& options, EventSink sink = {},
+                    GraphViews graph_views = {});
 
   // Queries the VLPG and drives to the largest cluster's best viewpoint (or aborts: no graph,
   // nothing matched, unreachable). Throws GraphError when the encoder and graph disagree.
@@ -71,6 +79,8 @@ class MissionController {
   const std::optional<Pose2>& goal() const { return goal_; }
   // The current local search's probability map, if one is running.
   const LocalSearch* local_search() const { return search_ ? &*search_ : nullptr; }
+  // The search for an object the graph does not know, once it started.
+  const ObjectSearch* unknown_search() const { return unknown_ ? &*unknown_ : nullptr; }
 
  private:
   void begin(std::vector<ViewpointCluster> clusters);
@@ -81,6 +91,11 @@ class MissionController {
   void enter_center();
   void handle_miss(const Pose2& pose_seen);
   bool try_next_cluster();
+  bool start_search(const std::string& why);
+  void resume_search(const std::string& why);
+  void tick_search(const RobotObservation& seen);
+  std::vector<Pose2> graph_views() const;
+  std::string search_summary() const;
   bool drive_to(const Pose2& goal, const std::string& why);
   bool confirmed() const { return consecutive_ >= options_.confirm_detections; }
   void finish(MissionState state, MissionFailure failure, const std::string& reason);
@@ -92,6 +107,7 @@ class MissionController {
   std::string object_;
   MissionOptions options_;
   EventSink sink_;
+  GraphViews graph_views_;
   CameraModel camera_;
 
   MissionPhase phase_ = MissionPhase::kQuery;
@@ -112,6 +128,8 @@ class MissionController {
   std::optional<ObjectCenteringTerm> centering_;
   std::optional<LocalPlanner> center_planner_;
   std::optional<LocalSearch> search_;
+  std::optional<ObjectSearch> unknown_;
+  double search_start_s_ = 0.0;
 };
 
 }  // namespace vlpg

@@ -24,6 +24,7 @@ void MissionOptions::validate() const {
   centering_term.validate();
   search.validate();
   navigation.validate();
+  unknown_search.validate();
 }
 
 }  // namespace vlpg

@@ -4,6 +4,7 @@
 #include "core/geometry/camera_model.h"
 #include "core/graph/viewpoint_query.h"
 #include "core/nav/goal_navigator_options.h"
+#include "core/nav/object_search_options.h"
 #include "core/planning/centering/object_centering.h"
 #include "core/search/local_search.h"
 
@@ -18,6 +19,11 @@ struct MissionOptions {
   // viewpoint (the paper's Buddha-statue failure, Sec. V-D). Off in the paper's method.
   bool next_cluster_fallback = false;
   int max_clusters = 3;  // Clusters visited at most with the fallback, >= 1.
+  // When the VLPG does not know the object (no cluster passes the query's threshold, or every
+  // cluster's local search and the fallback failed): search for it where the graph has no
+  // views, with the detector on, then approach and centre it (ObjectSearch). Off here, as in the
+  // paper's methods and baselines; the service turns it on.
+  bool search_unknown = false;
 
   // An episode fails after 5 simulated minutes (paper Sec. V-C), s, > 0.
   double max_duration_s = 300.0;
@@ -38,6 +44,7 @@ struct MissionOptions {
   LocalSearchOptions search;              // Sec. IV-B.
   // Driving to a viewpoint: Theta*, the follower (0.15 m / 0.15 rad), replans, stuck timeout.
   GoalNavigatorOptions navigation;
+  ObjectSearchOptions unknown_search;  // The search of search_unknown.
 
   // Throws std::invalid_argument naming the first field (or part) out of range.
   void validate() const;

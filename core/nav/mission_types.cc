@@ -48,6 +48,8 @@ std::string_view to_string(MissionPhase phase) {
       return "center";
     case MissionPhase::kLocalSearch:
       return "local_search";
+    case MissionPhase::kSearch:
+      return "search";
     case MissionPhase::kDone:
       return "done";
   }
@@ -92,6 +94,8 @@ std::string_view to_string(MissionEventKind kind) {
       return "unreachable";
     case MissionEventKind::kNextCluster:
       return "next_cluster";
+    case MissionEventKind::kSearchGoal:
+      return "search_goal";
     case MissionEventKind::kCanceling:
       return "canceling";
     case MissionEventKind::kSucceeded:

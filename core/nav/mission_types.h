@@ -32,6 +32,7 @@ enum class MissionPhase {
   kLook,         // At the viewpoint, waiting for a confirmed detection.
   kCenter,       // Object centering (Sec. IV-A).
   kLocalSearch,  // Not in view: probability map and the next viewpoint (Sec. IV-B).
+  kSearch,       // Not in the graph: exploring where it has no views, detector on.
   kDone,
 };
 
@@ -57,17 +58,19 @@ enum class MissionEventKind {
   kStuck,        // No progress towards the goal.
   kUnreachable,  // No path to a viewpoint.
   kNextCluster,  // The next-ranked cluster (fallback).
+  kSearchGoal,   // The search drives to the next place the graph has no views of.
   kCanceling,
   kSucceeded,
   kCanceled,
   kAborted,
 };
 
-inline constexpr std::array<MissionEventKind, 12> kMissionEventKinds = {
+inline constexpr std::array<MissionEventKind, 13> kMissionEventKinds = {
     MissionEventKind::kAccepted,    MissionEventKind::kPhase,       MissionEventKind::kViewpoint,
     MissionEventKind::kDetected,    MissionEventKind::kReplan,      MissionEventKind::kStuck,
-    MissionEventKind::kUnreachable, MissionEventKind::kNextCluster, MissionEventKind::kCanceling,
-    MissionEventKind::kSucceeded,   MissionEventKind::kCanceled,    MissionEventKind::kAborted};
+    MissionEventKind::kUnreachable, MissionEventKind::kNextCluster, MissionEventKind::kSearchGoal,
+    MissionEventKind::kCanceling,   MissionEventKind::kSucceeded,   MissionEventKind::kCanceled,
+    MissionEventKind::kAborted};
 
 // The names used on the API, in the store and by the dashboard ("accepted", "local_search").
 std::string_view to_string(MissionState state);

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <iostream>
 #include <memory>
+#include <vector>
 
 #include "core/map/map_io.h"
 #include "core/perception/clip/clip_encoder.h"
@@ -66,6 +67,11 @@ MissionService::Hooks mission_hooks(GraphService& graph, ViewSink& views) {
     return graph.query(object, options);
   };
   hooks.views = &views;
+  hooks.graph_views = [&graph] {
+    std::vector<Pose2> poses;
+    for (const Node& node : graph.nodes(0, graph.size()).first) poses.push_back(node.pose);
+    return poses;
+  };
   hooks.with_store = [&graph](const std::function<void(MissionStore&)>& work) {
     graph.with_mission_store(work);
   };
@@ -90,6 +96,7 @@ MissionServiceOptions mission_options(const ServeOptions& options, const GraphSe
   m.exploration_sim_rate = options.explore_sim_rate;
   m.queue_limit = static_cast<std::size_t>(options.mission_queue_limit);
   m.mission.next_cluster_fallback = options.next_cluster_fallback;
+  m.mission.search_unknown = options.search_unknown;
   m.mission.query = graph.query_options();  // As POST /api/v1/viewpoints queries.
   m.start = resolve_start(graph.world().map, std::nullopt, m.robot.limits.radius_m);
   m.exploration.max_robot_time_s = options.explore_max_sim_time_s;

@@ -36,10 +36,11 @@ MissionRun::MissionRun(std::int64_t id, std::string object, const MissionOptions
       object_(std::move(object)),
       context_(context),
       session_(context.driver->session()),
-      // The service queries the live graph itself (start_with_clusters): no graph here.
+      // The service queries the live graph itself (start_with_clusters): no graph here, only
+      // its views' poses for a search.
       controller_(std::make_unique<MissionController>(
           MissionContext{}, context.driver->robot(), object_, options,
-          [this](const MissionEvent& event) { on_event(event); })) {}
+          [this](const MissionEvent& event) { on_event(event); }, context.graph_views)) {}
 
 void MissionRun::on_event(const MissionEvent& event) {
   nlohmann::json payload = event_payload(event);

@@ -2,10 +2,12 @@
 #define VLPG_SERVER_SERVICE_MISSION_RUN_H_
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "core/nav/mission_controller.h"
 #include "server/robot/robot_driver.h"
@@ -21,6 +23,9 @@ struct MissionRunContext {
   const GroundTruthScorer* truth = nullptr;  // Null: no ground truth (results carry no SAE).
   int image_width = 640;                     // Of the robot's camera, for pixel errors, px.
   int jpeg_quality = 70;                     // Of the frame saved with the end event, 1..100.
+  // The live graph's view poses, read when the mission searches for an object the graph does
+  // not know; may be empty.
+  std::function<std::vector<Pose2>()> graph_views;
 };
 
 // The mission the worker runs: its controller on the driver's robot and the controller's

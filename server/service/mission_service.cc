@@ -328,8 +328,12 @@ void MissionService::step_exploration() {
 }
 
 void MissionService::start_mission(std::int64_t id, const std::string& object) {
-  const MissionRunContext context{&recorder_, driver_.get(), truth_.get(),
-                                  options_.robot.camera.image_width, options_.jpeg_quality};
+  const MissionRunContext context{&recorder_,
+                                  driver_.get(),
+                                  truth_.get(),
+                                  options_.robot.camera.image_width,
+                                  options_.jpeg_quality,
+                                  hooks_.graph_views};
   active_ = std::make_unique<MissionRun>(id, object, options_.mission, context);
   log_.info("mission started", {{"mission_id", id}, {"object", object}});
   if (const auto reason = driver_->unavailable_reason()) {

@@ -65,6 +65,9 @@ class MissionService {
     // Where the frames seen at the node period go (embedded and offered to the VLPG); may be
     // null (no views offered).
     ViewSink* views = nullptr;
+    // The camera poses of the live graph's views, for a mission's search for an object the graph
+    // does not know (MissionOptions::search_unknown); may be empty (the search marks none seen).
+    std::function<std::vector<Pose2>()> graph_views;
     // Runs 'work' with the file's MissionStore, serialized with every other write of the file.
     MissionEventRecorder::WithStore with_store;
     ExplorationRecorder::WithStore with_exploration_store;  // As with_store, for explorations.

@@ -205,6 +205,8 @@ std::vector<Setting> settings() {
               "missions that may wait behind the running one; more get 409"),
       boolean("next_cluster_fallback", &O::next_cluster_fallback,
               "missions try the next-ranked VLPG cluster when local search fails"),
+      boolean("search_unknown", &O::search_unknown,
+              "missions for an object the graph does not know search where it has no views"),
       text("perception", &O::perception,
            "sim: the simulated encoder and detector; clip: CLIP on camera frames"),
       text("encoder", &O::perception, "older name of perception"),

@@ -63,6 +63,9 @@ struct ServeOptions {
   bool retire_stale_views = false;
   int mission_queue_limit = 4;        // Missions that may wait behind the running one, >= 0.
   bool next_cluster_fallback = true;  // Missions try the next-ranked cluster (ours), or not.
+  // Missions for an object the graph does not know search for it where the graph has no views
+  // (MissionOptions::search_unknown), or abort at once as the paper's method does.
+  bool search_unknown = true;
   // "sim": the simulated concept encoder and detector; "clip": CLIP (graph, queries and the
   // simulated robot's detections on its frames). Config key "encoder" is its older name.
   std::string perception = "sim";

@@ -117,7 +117,8 @@ TEST_F(MissionApiTest, CancelIsIdempotentAndQueuedMissionsCancelAtOnce) {
 }
 
 TEST_F(MissionApiTest, BadInputsGetClearErrorsAndChangeNothing) {
-  ServerProcess server(config());
+  // Without the search an object the graph does not know ends at once (the paper's method).
+  ServerProcess server(config({"--sim-rate", "20", "--search-unknown", "false"}));
   ApiClient client(server.port());
   const auto expect_error = [&](const ApiResponse& r, unsigned status, const std::string& code,
                                 const std::string& field) {
@@ -141,7 +142,7 @@ TEST_F(MissionApiTest, BadInputsGetClearErrorsAndChangeNothing) {
   EXPECT_TRUE(client.get("/api/v1/missions").json()["missions"].empty()) << "nothing was created";
   EXPECT_TRUE(client.get("/api/v1/events").json()["events"].empty());
 
-  // An object the graph has never seen: accepted, then aborted with the reason.
+  // An object the graph has never seen, no search: accepted, then aborted with the reason.
   const int id =
       client.post("/api/v1/missions", json{{"text", "view the spaceship"}}).json()["id"].get<int>();
   const json m = wait_for_mission(client, id, "aborted");
@@ -154,6 +155,47 @@ TEST_F(MissionApiTest, BadInputsGetClearErrorsAndChangeNothing) {
   EXPECT_FALSE(m["result"]["seen"]["detected"].get<bool>());
   EXPECT_EQ(m["result"]["summary"], "\"spaceship\" not found in the graph");
   expect_error(client.get("/api/v1/missions/999/frame.jpg"), 404, "not_found", "id");
+}
+
+// With the search (the service's default) an object the graph does not know is searched for
+// where the graph has no views: the search phase and its goals are on the stream and in the
+// history, and the mission ends with why it stopped.
+TEST_F(MissionApiTest, AnObjectTheGraphDoesNotKnowIsSearchedFor) {
+  ServerProcess server(config());
+  ApiClient client(server.port());
+  StreamClient stream(server.port());
+  stream.subscribe({"events"});
+  const int id =
+      client.post("/api/v1/missions", json{{"text", "find the spaceship"}}).json()["id"].get<int>();
+  const json m = wait_for_mission(client, id, "aborted", std::chrono::seconds(120));
+  ASSERT_EQ(m["state"], "aborted") << m.dump(2);
+  EXPECT_EQ(m["result"]["failure"], "not_found");
+  const std::string reason = m["reason"].get<std::string>();
+  EXPECT_NE(reason.find("nothing left to search"), std::string::npos) << reason;
+  EXPECT_LE(m["result"]["duration_s"].get<double>(), 300.0);
+  EXPECT_FALSE(m["result"]["seen"]["detected"].get<bool>());
+
+  const json events =
+      client.get("/api/v1/missions/" + std::to_string(id) + "/events").json()["events"];
+  bool searched = false;
+  for (const json& e : events) {
+    if (e["type"] == "phase" && e["payload"]["phase"] == "search") {
+      searched = true;
+      EXPECT_NE(
+          e["payload"]["message"].get<std::string>().find("\"spaceship\" not found in the graph"),
+          std::string::npos)
+          << e.dump();
+    }
+  }
+  EXPECT_TRUE(searched) << events.dump(2);
+  bool streamed = false;
+  for (int i = 0; i < 2000 && !streamed; ++i) {
+    const auto e = stream.read(milliseconds(3000));
+    ASSERT_TRUE(e) << "the stream ended before the search phase";
+    streamed = (*e)["topic"] == "events" && (*e)["data"]["type"] == "phase" &&
+               (*e)["data"]["phase"] == "search";
+  }
+  EXPECT_TRUE(streamed);
 }
 
 TEST_F(MissionApiTest, HistorySurvivesARestartAndShutdownAbortsMissionsInFlight) {
