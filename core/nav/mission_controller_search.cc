@@ -73,8 +73,8 @@ void MissionController::tick_search(const RobotObservation& seen) {
 }
 
 std::string MissionController::search_summary() const {
-  return "searched " + std::to_string(std::lround(robot_.now_s() - search_start_s_)) +
-         " s where the graph's views did not look, " +
+  return "searched " + std::to_string(std::lround(robot_.now_s() - search_start_s_)) + " s (" +
+         std::to_string(unknown_->rounds()) + " round(s)) where the graph's views did not look, " +
          std::to_string(std::lround(100.0 * unknown_->seen_fraction())) +
          "% of the free space seen";
 }

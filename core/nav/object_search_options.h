@@ -14,6 +14,15 @@ struct ObjectSearchOptions {
   // A detection is approached to this distance from the object point it boxes, facing it, as
   // the frontier baseline does (then the mission's navigation and centering), m, > 0.
   double approach_distance_m = 1.5;
+  // Camera coverage looks at an unseen patch once, from the viewpoint facing its centre, and
+  // gives the rest of it up: over a prior map with no frontiers a whole room can be one patch.
+  // So when a round ends with nothing left, another starts over what is still unseen (the
+  // graph's views and every view of the search marked seen), while the last round saw at least
+  // this fraction of the free space more, in (0, 1].
+  double min_round_gain = 0.02;
+  // The search's own views are kept for the next round when the camera moved this far ...
+  double view_spacing_m = 0.25;  // ... m, > 0,
+  double view_turn_rad = 0.35;   // ... or turned this much, rad, > 0.
 
   // Throws std::invalid_argument naming the first field out of range (parts included).
   void validate() const;
