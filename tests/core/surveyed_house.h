@@ -2,6 +2,7 @@
 #define VLPG_TESTS_CORE_SURVEYED_HOUSE_H_
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "core/geometry/camera_model.h"
@@ -29,11 +30,16 @@ struct SurveyedHouse {
     return o;
   }()};
 
-  SurveyedHouse() {
+  // Which survey views the graph keeps (all when empty): a graph that missed part of the house.
+  using ViewFilter = std::function<bool(const World&, const Pose2&, const CameraView&)>;
+
+  explicit SurveyedHouse(const ViewFilter& keep = {}) {
     const ColumnCamera camera(world, CameraOptions{});
     std::uint64_t k = 0;
     for (const Pose2& p : lattice_survey(world.map, {})) {
-      const std::vector<float> e = encoder.encode_view(camera.render_view(p), world, ++k);
+      const CameraView view = camera.render_view(p);
+      if (keep && !keep(world, p, view)) continue;
+      const std::vector<float> e = encoder.encode_view(view, world, ++k);
       graph.insert_if_novel({static_cast<double>(k), p, e});
     }
   }

@@ -14,45 +14,26 @@
 #include "core/eval/ground_truth.h"
 #include "core/nav/mission_controller.h"
 #include "core/sim/column_camera.h"
-#include "core/sim/lattice_survey.h"
-#include "core/sim/sim_encoder.h"
 #include "core/sim/simulated_robot.h"
-#include "server/world/world_json.h"
+#include "tests/core/surveyed_house.h"
 
 namespace vlpg {
 namespace {
 
-constexpr Pose2 kStart{1.5, 6.2, 0.0};  // The default world's evaluation start, in the hallway.
+constexpr Pose2 kStart = testing::SurveyedHouse::kStart;  // In the hallway.
 constexpr char kHidden[] = "teddy bear";
 
 bool in_nursery(const Pose2& p) { return p.x > 7.2 && p.y > 6.9; }
 
-// The house with a VLPG whose views never show the nursery's teddy bear: the survey's poses in
-// the nursery, and those elsewhere that see the bear through the door, are left out.
-struct HouseWithoutTheNursery {
-  World world = server::load_world(VLPG_SOURCE_DIR "/server/worlds/two_bedroom_house");
-  SimEncoder encoder{world.objects, SimEncoderOptions{}};
-  PoseGraph graph{[this] {
-    PoseGraphOptions o;
-    o.encoder_id = encoder.id();
-    o.dim = encoder.dim();
-    return o;
-  }()};
-
-  HouseWithoutTheNursery() {
-    const ColumnCamera camera(world, CameraOptions{});
-    std::uint64_t k = 0;
-    for (const Pose2& p : lattice_survey(world.map, {})) {
-      const CameraView view = camera.render_view(p);
-      const bool sees_the_bear =
-          std::any_of(view.objects.begin(), view.objects.end(), [this](const VisibleObject& v) {
-            return world.objects[static_cast<std::size_t>(v.object)].category == kHidden;
-          });
-      if (in_nursery(p) || sees_the_bear) continue;
-      graph.insert_if_novel({static_cast<double>(++k), p, encoder.encode_view(view, world, k)});
-    }
-  }
-};
+// The survey's views the graph keeps: none in the nursery, none elsewhere that sees the bear
+// through the door.
+bool keeps_no_view_of_the_bear(const World& world, const Pose2& p, const CameraView& view) {
+  const bool sees_the_bear =
+      std::any_of(view.objects.begin(), view.objects.end(), [&world](const VisibleObject& v) {
+        return world.objects[static_cast<std::size_t>(v.object)].category == kHidden;
+      });
+  return !in_nursery(p) && !sees_the_bear;
+}
 
 struct SearchRun {
   MissionResult result;
@@ -72,7 +53,7 @@ struct SearchRun {
 
 class MissionControllerSearchTest : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() { house_ = new HouseWithoutTheNursery(); }
+  static void SetUpTestSuite() { house_ = new testing::SurveyedHouse(keeps_no_view_of_the_bear); }
   static void TearDownTestSuite() {
     delete house_;
     house_ = nullptr;
@@ -98,10 +79,10 @@ class MissionControllerSearchTest : public ::testing::Test {
     return r;
   }
 
-  static HouseWithoutTheNursery* house_;
+  static testing::SurveyedHouse* house_;
 };
 
-HouseWithoutTheNursery* MissionControllerSearchTest::house_ = nullptr;
+testing::SurveyedHouse* MissionControllerSearchTest::house_ = nullptr;
 
 TEST_F(MissionControllerSearchTest, TheGraphHasNoViewOfTheBear) {
   ASSERT_GT(house_->graph.size(), 50u);
