@@ -1,9 +1,12 @@
 #include "server/cli/serve_command.h"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <chrono>
 #include <iostream>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "core/map/map_io.h"
@@ -177,6 +180,22 @@ std::unique_ptr<GraphService> open_graph(const ServeOptions& options,
 }
 
 // The address to open: the bound one, or localhost for a wildcard bind.
+// The startup server's listening socket between its stop() and the service's adopt(): closed if
+// serve returns (or throws) before handing it over.
+class OwnedListener {
+ public:
+  explicit OwnedListener(int fd) : fd_(fd) {}
+  ~OwnedListener() {
+    if (fd_ >= 0) ::close(fd_);
+  }
+  OwnedListener(const OwnedListener&) = delete;
+  OwnedListener& operator=(const OwnedListener&) = delete;
+  int release() { return std::exchange(fd_, -1); }
+
+ private:
+  int fd_;
+};
+
 std::string dashboard_url(const ServeOptions& options, unsigned short port) {
   std::string host = options.bind == "0.0.0.0" || options.bind == "::" ? "127.0.0.1" : options.bind;
   if (host.find(':') != std::string::npos) host = "[" + host + "]";
@@ -204,6 +223,9 @@ int serve(const ServeOptions& options, http::JsonLog& log) {
       std::make_shared<http::StreamHub>(http::StreamHubOptions{options.ws_event_queue_limit});
   const std::unique_ptr<GraphService> graph = open_graph(options, hub, log);
   if (!graph) return 2;
+  // The service's server takes over the startup server's socket: a client that connects during
+  // the handover waits in the kernel's queue rather than being refused.
+  OwnedListener listener{startup.duplicate_listener()};
   if (startup.stop()) {  // SIGINT or SIGTERM while the graph was being built.
     log.info("stopped", {{"checkpointed", graph->checkpoint()}, {"nodes", graph->size()}});
     return 0;
@@ -270,7 +292,7 @@ int serve(const ServeOptions& options, http::JsonLog& log) {
     register_robot_link(server, metrics, *link, log, robot_options);
   }
   if (ros2_link) ros2_link->start();
-  const unsigned short port = server.listen();
+  const unsigned short port = server.adopt(listener.release());
   log.info("listening",
            {{"bind", options.bind}, {"port", port}, {"io_threads", options.io_threads}});
   log.info("open the dashboard", {{"url", dashboard_url(options, port)}});

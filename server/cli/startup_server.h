@@ -19,7 +19,7 @@ namespace vlpg::server {
 // The port of `vlpg-nav serve` while the graph is opened (and, on a first start, explored):
 // bound at once, so that a busy port fails before minutes of work, answering GET /healthz with
 // 503 {"status": status()} and every other request with 503 until stop(). The service's own
-// server then binds the same port.
+// server then takes over its listening socket (duplicate_listener()).
 class StartupServer {
  public:
   // Binds options.bind:options.port and serves on a thread of its own, logging nothing (its
@@ -33,6 +33,10 @@ class StartupServer {
   unsigned short port() const { return port_; }
   // What /healthz says: "starting", then "exploring" during a first-start exploration.
   void set_status(std::string status);
+  // A duplicate of the listening socket for the service's server (HttpServer::adopt), taken
+  // before stop(): connections that arrive in between wait in the kernel's queue instead of
+  // being refused. Owned by the caller.
+  int duplicate_listener() const { return server_->duplicate_listener(); }
   // Stops serving and frees the port. Returns whether SIGINT or SIGTERM arrived meanwhile (the
   // service should then exit rather than serve). Idempotent.
   bool stop();

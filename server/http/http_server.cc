@@ -127,6 +127,20 @@ unsigned short HttpServer::listen() {
   return impl_->listener->port();
 }
 
+unsigned short HttpServer::adopt(int native_listener) {
+  const net::ip::address address = net::ip::make_address(impl_->options.bind);
+  impl_->listener = std::make_shared<Listener>(
+      impl_->ioc, address.is_v6() ? net::ip::tcp::v6() : net::ip::tcp::v4(), native_listener,
+      impl_->context);
+  impl_->listener->run();
+  return impl_->listener->port();
+}
+
+int HttpServer::duplicate_listener() const {
+  if (!impl_->listener) throw std::logic_error("duplicate_listener: call listen() first");
+  return impl_->listener->duplicate_native();
+}
+
 void HttpServer::run(const std::function<void(std::string_view reason)>& on_stop) {
   impl_->on_stop = on_stop;
   impl_->signals.async_wait([this](boost::system::error_code ec, int signal) {

@@ -40,6 +40,13 @@ class HttpServer {
   // Binds and listens; returns the bound port (the chosen one when options.port is 0).
   // Throws std::runtime_error naming the address when it cannot be bound.
   unsigned short listen();
+  // Serves on 'native_listener' instead of binding: a socket listening on options.bind that
+  // another server handed over (duplicate_listener()), so clients never find the port closed
+  // between the two. Takes ownership. Returns its port; throws std::runtime_error.
+  unsigned short adopt(int native_listener);
+  // A duplicate of the listening socket for adopt() by the next server, owned by the caller.
+  // Call after listen(); throws std::logic_error before, std::runtime_error on failure.
+  int duplicate_listener() const;
 
   // Serves on options.io_threads threads (the caller's among them) until SIGINT or SIGTERM
   // arrives or stop() is called. Then stops accepting, calls 'on_stop' with the reason

@@ -1,7 +1,12 @@
 #include "server/http/listener.h"
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <boost/asio/dispatch.hpp>
 #include <boost/asio/strand.hpp>
+#include <cerrno>
+#include <cstring>
 #include <stdexcept>
 #include <utility>
 
@@ -32,6 +37,29 @@ Listener::Listener(net::io_context& ioc, const tcp::endpoint& endpoint,
   check(ec, "bind", endpoint);
   acceptor_.listen(net::socket_base::max_listen_connections, ec);
   check(ec, "listen on", endpoint);
+}
+
+Listener::Listener(net::io_context& ioc, const tcp& protocol, int native_listener,
+                   std::shared_ptr<const SessionContext> context)
+    : ioc_(ioc), acceptor_(net::make_strand(ioc)), context_(std::move(context)) {
+  boost::beast::error_code ec;
+  acceptor_.assign(protocol, native_listener, ec);
+  if (ec) {
+    ::close(native_listener);
+    throw std::runtime_error("cannot take over listening socket " +
+                             std::to_string(native_listener) + ": " + ec.message());
+  }
+}
+
+int Listener::duplicate_native() const {
+  // const_cast: native_handle() is non-const in Asio although it only reads the descriptor.
+  const int fd = const_cast<tcp::acceptor&>(acceptor_).native_handle();
+  const int copy = ::fcntl(fd, F_DUPFD_CLOEXEC, 0);
+  if (copy < 0) {
+    throw std::runtime_error(std::string("cannot duplicate the listening socket: ") +
+                             std::strerror(errno));
+  }
+  return copy;
 }
 
 unsigned short Listener::port() const { return acceptor_.local_endpoint().port(); }

@@ -17,6 +17,14 @@ class Listener : public std::enable_shared_from_this<Listener> {
   // Opens, binds and listens on 'endpoint'; throws std::runtime_error naming it on failure.
   Listener(boost::asio::io_context& ioc, const boost::asio::ip::tcp::endpoint& endpoint,
            std::shared_ptr<const SessionContext> context);
+  // Takes over 'native_listener', a socket already listening (see duplicate_native()) for
+  // 'protocol'; throws std::runtime_error when it cannot be adopted (then it is closed).
+  Listener(boost::asio::io_context& ioc, const boost::asio::ip::tcp& protocol, int native_listener,
+           std::shared_ptr<const SessionContext> context);
+
+  // A duplicate of the listening socket (close-on-exec), owned by the caller: the kernel keeps
+  // queueing connections on it after this listener closes. Throws std::runtime_error.
+  int duplicate_native() const;
 
   unsigned short port() const;
   void run();

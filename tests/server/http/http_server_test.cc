@@ -6,6 +6,7 @@
 
 #include <atomic>
 #include <boost/beast/core/buffers_to_string.hpp>
+#include <boost/beast/http.hpp>
 #include <boost/beast/websocket.hpp>
 #include <sstream>
 #include <thread>
@@ -110,6 +111,41 @@ TEST_F(HttpServerTest, StopRunsTheShutdownHookAndReturnsFromRun) {
   thread_.join();
   EXPECT_EQ(stop_reason_, "stop()");
   EXPECT_NE(log_text_.str().find("\"msg\":\"shutting down\""), std::string::npos);
+}
+
+TEST_F(HttpServerTest, ANextServerTakesOverTheSocketWithoutRefusingAConnection) {
+  start();
+  const int listener = server_->duplicate_listener();
+  server_->stop();
+  thread_.join();
+  server_.reset();
+  // Between the two servers a client connects and sends its request: the kernel queues it on the
+  // socket that the next server adopts, so it is answered, not refused.
+  net::io_context ioc;
+  tcp::socket early(ioc);
+  early.connect(tcp::endpoint(net::ip::make_address("127.0.0.1"), port_));
+  const std::string request =
+      "GET /nothing HTTP/1.1\r\nHost: 127.0.0.1\r\nConnection: close\r\n\r\n";
+  net::write(early, net::buffer(request));
+  Router next_router{"t"};
+  HttpServer next(HttpServerOptions{.port = 0}, next_router, metrics_, hub_, log_);
+  EXPECT_EQ(next.adopt(listener), port_);
+  std::thread serving([&next] { next.run([](std::string_view) {}); });
+  beast::flat_buffer buffer;
+  beast::http::response<beast::http::string_body> response;
+  beast::error_code ec;
+  beast::http::read(early, buffer, response, ec);
+  EXPECT_FALSE(ec) << ec.message();
+  EXPECT_EQ(response.result_int(), 404u);
+  EXPECT_EQ(testing::ApiClient(port_).get("/nothing").status, 404u);
+  next.stop();
+  serving.join();
+}
+
+TEST_F(HttpServerTest, DuplicatingBeforeListeningIsALogicError) {
+  server_.emplace(HttpServerOptions{.port = 0}, router_, metrics_, hub_, log_);
+  EXPECT_THROW(server_->duplicate_listener(), std::logic_error);
+  server_.reset();
 }
 
 }  // namespace
