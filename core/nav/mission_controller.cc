@@ -105,7 +105,12 @@ bool MissionController::tick() {
   const UnicycleState state = robot_.state();
   const RobotObservation seen = robot_.observe(object_);
   const bool strong = seen.detection && seen.detection->score >= options_.min_detection_score;
-  consecutive_ = strong ? consecutive_ + 1 : 0;
+  // Detections confirm per camera frame, not per control cycle: a robot whose detector runs
+  // slower than the controller reports one frame's box for several cycles.
+  if (!counted_stamp_s_ || seen.stamp_s > *counted_stamp_s_) {
+    consecutive_ = strong ? consecutive_ + 1 : 0;
+    counted_stamp_s_ = seen.stamp_s;
+  }
   if (strong) {
     if (!last_detection_) emit(MissionEventKind::kDetected, "the " + object_ + " is in view");
     last_detection_ = seen.detection;

@@ -121,6 +121,7 @@ class MissionController {
   std::optional<Pose2> goal_;
 
   int consecutive_ = 0;
+  std::optional<double> counted_stamp_s_;  // Stamp of the last frame counted in consecutive_.
   std::optional<Detection> last_detection_;
   double phase_start_s_ = 0.0;
   double last_seen_s_ = 0.0;

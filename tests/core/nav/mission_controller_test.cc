@@ -66,6 +66,56 @@ class MissionControllerTest : public ::testing::Test {
 
 House* MissionControllerTest::house_ = nullptr;
 
+// A robot whose detector reported one box and then stopped: observe() returns that frame's
+// observation (same stamp) for every later cycle, as a slow detector does between results.
+class FrozenDetectionRobot final : public Robot {
+ public:
+  explicit FrozenDetectionRobot(SimulatedRobot& robot) : robot_(robot) {}
+  RobotCapabilities capabilities() const override { return robot_.capabilities(); }
+  double now_s() const override { return robot_.now_s(); }
+  UnicycleState state() const override { return robot_.state(); }
+  const OccupancyGrid& occupancy() const override { return robot_.occupancy(); }
+  std::uint64_t occupancy_version() const override { return robot_.occupancy_version(); }
+  RobotObservation observe(std::string_view phrase) override {
+    if (frozen_) return *frozen_;
+    RobotObservation seen = robot_.observe(phrase);
+    if (seen.detection && seen.detection->score >= MissionOptions{}.min_detection_score) {
+      frozen_ = seen;
+    }
+    return seen;
+  }
+  std::optional<CameraFrame> latest_frame() const override { return robot_.latest_frame(); }
+  void command_velocity(const UnicycleCommand& c) override { robot_.command_velocity(c); }
+  void navigate_to(const Pose2& goal) override { robot_.navigate_to(goal); }
+  NavigationStatus navigation_status() const override { return robot_.navigation_status(); }
+  void stop() override { robot_.stop(); }
+  bool froze() const { return frozen_.has_value(); }
+
+ private:
+  SimulatedRobot& robot_;
+  std::optional<RobotObservation> frozen_;
+};
+
+// confirm_detections counts camera frames, not control cycles: one frame's box repeated for
+// many cycles (a detector slower than the controller) never confirms the object on its own.
+TEST_F(MissionControllerTest, OneFramesBoxRepeatedOverCyclesDoesNotConfirm) {
+  SimulatedRobot sim(house_->world, kStart, SimulatedRobotOptions{});
+  FrozenDetectionRobot robot(sim);
+  MissionOptions options;
+  options.max_duration_s = 60.0;
+  std::vector<MissionEvent> events;
+  MissionController controller({&house_->graph, &house_->world.map, &house_->encoder}, robot,
+                               "television", options,
+                               [&events](const MissionEvent& e) { events.push_back(e); });
+  controller.start();
+  while (controller.tick()) sim.step();
+  ASSERT_TRUE(robot.froze()) << "the television was never in view";
+  EXPECT_NE(controller.result().state, MissionState::kSucceeded) << controller.result().reason;
+  for (const MissionEvent& e : events) {
+    EXPECT_NE(e.phase, MissionPhase::kCenter) << "confirmed on one frame: " << e.message;
+  }
+}
+
 TEST_F(MissionControllerTest, FindsAndCentresTheTelevision) {
   const Run r = run("television", MissionOptions{});
   EXPECT_EQ(r.result.state, MissionState::kSucceeded) << r.result.reason;
