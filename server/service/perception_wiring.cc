@@ -6,9 +6,6 @@
 #include <utility>
 #include <vector>
 
-#include "core/sim/sim_encoder.h"
-#include "core/sim/sim_frame_embedding.h"
-
 namespace vlpg::server {
 
 std::shared_ptr<DetectionWorker> make_detection_worker(const GraphService& graph,
@@ -17,20 +14,6 @@ std::shared_ptr<DetectionWorker> make_detection_worker(const GraphService& graph
   DetectionWorkerOptions worker;
   worker.rate_hz = options.detection_rate_hz;
   return std::make_shared<DetectionWorker>(graph.frame_detector(), worker);
-}
-
-FrameEmbedding graph_view_embedding(const GraphService& graph, std::uint64_t seed) {
-  if (graph.embeds_images()) {
-    return [&graph](const CameraFrame& frame) -> std::optional<std::vector<float>> {
-      if (frame.bgr.empty()) return std::nullopt;
-      return graph.embed_image(frame.bgr);
-    };
-  }
-  // The graph's own simulated encoder is built the same way (same objects, default options),
-  // so the embeddings share its id.
-  auto encoder = std::make_shared<const SimEncoder>(graph.world().objects, SimEncoderOptions{});
-  FrameEmbedding embed = sim_view_embedding(*encoder, seed);
-  return [encoder, embed = std::move(embed)](const CameraFrame& frame) { return embed(frame); };
 }
 
 void register_detection_metrics(http::MetricsRegistry& metrics,

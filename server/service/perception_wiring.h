@@ -4,7 +4,6 @@
 #include <cstdint>
 #include <memory>
 
-#include "core/perception/frame_embedding.h"
 #include "server/http/metrics_registry.h"
 #include "server/service/detection_worker.h"
 #include "server/service/graph_service.h"
@@ -17,12 +16,6 @@ namespace vlpg::server {
 // robot that is not the in-process simulator (which detects in its own step); null otherwise.
 std::shared_ptr<DetectionWorker> make_detection_worker(const GraphService& graph,
                                                        const ServeOptions& options);
-
-// How the graph's views are embedded from a robot's frames (for an AsyncViewSink): the image
-// tower on the pixels with CLIP; with the simulated encoder, its embedding of the frame's
-// privileged view (simulated robots only), noise seeded 'seed' + the frame's sequence.
-// 'graph' must outlive the result.
-FrameEmbedding graph_view_embedding(const GraphService& graph, std::uint64_t seed);
 
 // vlpg_detections_total{outcome=detected|replaced|rate_limited|failed},
 // vlpg_detection_rate_hz, vlpg_detection_seconds (one detect() call) and

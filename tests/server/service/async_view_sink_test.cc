@@ -183,7 +183,7 @@ TEST_F(AsyncViewSinkTest, TheSimulatedGraphEmbedsASimulatedRobotsFramesFromTheir
   SimulatedRobotOptions options;
   options.frame_pixels = false;
   SimulatedRobot robot(graph_->world(), Pose2{1.5, 6.2, 0.0}, options);
-  AsyncViewSink sink(*graph_, graph_view_embedding(*graph_, 7), log_);
+  AsyncViewSink sink(*graph_, graph_->frame_embedding(7), log_);
   sink.offer(*robot.latest_frame());
   sink.offer(CameraFrame{});  // No simulated view, no pixels: nothing to embed.
   sink.flush();
