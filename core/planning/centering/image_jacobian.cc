@@ -8,9 +8,8 @@
 namespace vlpg {
 namespace {
 
-// The longest RK4 substep, s: at |x| = tan(80 deg) the feature moves ~33 w per second, so
-// 10 ms keeps the step well inside RK4's stability region at the unicycle's yaw rates.
-constexpr double kMaxSubstepS = 0.01;
+// Below this |w dt|, rad, the arc is taken as straight (its chord and arc differ by ~1e-18 m).
+constexpr double kStraightTurnRad = 1e-9;
 // A point closer than this to the image plane (or behind it) has no usable projection, m.
 constexpr double kMinDepthM = 0.05;
 // tan(80 deg): beyond it the projection diverges towards 90 deg, and the feature is far outside
@@ -20,19 +19,6 @@ constexpr double kMaxAbsX = 5.671281819617709;
 bool is_valid(const PointFeature& f) {
   return std::isfinite(f.x) && std::isfinite(f.depth_m) && f.depth_m >= kMinDepthM &&
          std::abs(f.x) <= kMaxAbsX;
-}
-
-PointFeature axpy(const PointFeature& f, double h, const PointFeature& rate) {
-  return {f.x + h * rate.x, f.depth_m + h * rate.depth_m};
-}
-
-PointFeature rk4_step(const PointFeature& f, double v, double w, double h) {
-  const PointFeature k1 = point_feature_rate(f, v, w);
-  const PointFeature k2 = point_feature_rate(axpy(f, 0.5 * h, k1), v, w);
-  const PointFeature k3 = point_feature_rate(axpy(f, 0.5 * h, k2), v, w);
-  const PointFeature k4 = point_feature_rate(axpy(f, h, k3), v, w);
-  return {f.x + h / 6.0 * (k1.x + 2.0 * k2.x + 2.0 * k3.x + k4.x),
-          f.depth_m + h / 6.0 * (k1.depth_m + 2.0 * k2.depth_m + 2.0 * k3.depth_m + k4.depth_m)};
 }
 
 }  // namespace
@@ -47,14 +33,22 @@ std::optional<PointFeature> propagate_point_feature(const PointFeature& feature,
                                                     double w_radps, double dt_s) {
   if (!is_valid(feature)) return std::nullopt;
   if (dt_s <= 0.0) return feature;
-  const int substeps = std::max(1, static_cast<int>(std::ceil(dt_s / kMaxSubstepS)));
-  const double h = dt_s / substeps;
-  PointFeature f = feature;
-  for (int i = 0; i < substeps; ++i) {
-    f = rk4_step(f, v_mps, w_radps, h);
-    if (!is_valid(f)) return std::nullopt;
-  }
-  return f;
+  // The exact solution of point_feature_rate's flow: the static point, in the robot frame
+  // (a forward, b left; camera Z = a, X = -b), seen after the unicycle's arc of (v, w, dt).
+  const double turn = w_radps * dt_s;
+  const double sin_turn = std::sin(turn);
+  const double cos_turn = std::cos(turn);
+  const bool straight = std::abs(turn) < kStraightTurnRad;
+  const double ta = straight ? v_mps * dt_s : v_mps / w_radps * sin_turn;
+  const double tb = straight ? 0.0 : v_mps / w_radps * (1.0 - cos_turn);
+  const double a = feature.depth_m - ta;
+  const double b = -feature.x * feature.depth_m - tb;
+  const double a_new = cos_turn * a + sin_turn * b;
+  const double b_new = -sin_turn * a + cos_turn * b;
+  if (a_new < kMinDepthM) return std::nullopt;
+  const PointFeature moved{-b_new / a_new, a_new};
+  if (!is_valid(moved)) return std::nullopt;
+  return moved;
 }
 
 std::vector<std::optional<PointFeature>> predict_point_features(const Trajectory& trajectory,

@@ -27,9 +27,10 @@ struct PointFeature {
 //   dZ/dt = -v - x Z w.
 PointFeature point_feature_rate(const PointFeature& feature, double v_mps, double w_radps);
 
-// Integrates point_feature_rate (RK4, substeps <= 10 ms) for 'dt_s' seconds at constant
-// ('v_mps', 'w_radps'). Returns nullopt if the point leaves the region where the projection is
-// defined (comes within 5 cm of the image plane, or more than 80 deg off the optical axis).
+// Moves 'feature' along point_feature_rate's flow for 'dt_s' seconds at constant ('v_mps',
+// 'w_radps'), in closed form: the static point seen after the unicycle's arc. Returns nullopt if
+// the point ends outside the region where the projection is defined (within 5 cm of the image
+// plane, or more than 80 deg off the optical axis).
 std::optional<PointFeature> propagate_point_feature(const PointFeature& feature, double v_mps,
                                                     double w_radps, double dt_s);
 

@@ -36,8 +36,10 @@ UnicycleCommand graceful_command(const Pose2& robot, const Pose2& target, double
   const EgocentricTarget egocentric = to_egocentric(robot, target);
   if (egocentric.r_m < options.arrival_radius_m) return {};
   const double kappa = graceful_curvature(egocentric, options);
-  const double v_curvature =
-      v_max_mps / (1.0 + options.beta * std::pow(std::abs(kappa), options.lambda));
+  // lambda is 2 by default; kappa^2 is the same number as pow()'s, at a fraction of its cost.
+  const double bend =
+      options.lambda == 2.0 ? kappa * kappa : std::pow(std::abs(kappa), options.lambda);
+  const double v_curvature = v_max_mps / (1.0 + options.beta * bend);
   const double v = std::min(v_curvature, options.approach_gain_per_s * egocentric.r_m);
   return {v, kappa * v};
 }

@@ -21,7 +21,8 @@ class WaypointFollower {
   // Throws std::invalid_argument if 'waypoints' is empty or non-finite or an option is invalid.
   WaypointFollower(std::vector<Pose2> waypoints, const WaypointFollowerOptions& options);
 
-  // Advances the active waypoint past those 'state' has reached, then plans one cycle with
+  // Advances the active waypoint past those 'state' has reached (near or passed along the next
+  // leg, and standing on it or in line of sight of the next one), then plans one cycle with
   // 'extra_terms' added to the progress term. Throws StateNotFinite for a non-finite state.
   WaypointFollowerStep step(const UnicycleState& state, const DistanceField& field,
                             std::span<const ProgressTerm* const> extra_terms = {});
@@ -31,7 +32,12 @@ class WaypointFollower {
   const ProgressToGoal& progress() const { return progress_; }
 
  private:
-  void advance_waypoints(const Pose2& robot);
+  void advance_waypoints(const Pose2& robot, const DistanceField& field);
+  // Whether the straight line from 'from' to 'to' keeps the clearance line_of_sight_sigmas asks
+  // for, or, where an end has less, that end's own clearance (the robot may already stand in a
+  // narrow door).
+  bool in_line_of_sight(const Eigen::Vector2d& from, const Eigen::Vector2d& to,
+                        const DistanceField& field) const;
 
   WaypointFollowerOptions options_;
   ProgressToGoal progress_;

@@ -9,6 +9,7 @@ void WaypointFollowerOptions::validate() const {
   checks.positive(waypoint_switch_radius_m, "waypoint_switch_radius_m");
   checks.positive(goal_tolerance_m, "goal_tolerance_m");
   checks.positive(goal_heading_tolerance_rad, "goal_heading_tolerance_rad");
+  checks.non_negative(line_of_sight_sigmas, "line_of_sight_sigmas");
   progress.validate();
   planner.validate();
 }

@@ -7,10 +7,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <string>
 #include <vector>
 
 #include "core/eval/sae.h"
+#include "core/graph/viewpoint_query.h"
+#include "core/nav/mission_options.h"
+#include "core/perception/query_prompt.h"
 #include "tests/core/surveyed_house.h"
 
 namespace vlpg {
@@ -68,27 +72,46 @@ TEST_F(EpisodeRunnerTest, EveryMethodMeetsTheSameScenario) {
   }
 }
 
+// The initial viewpoint the runner computes for 'object' (its first cluster's best view).
+Pose2 initial_viewpoint(const House& house, const std::string& object) {
+  ViewpointQuery query(house.world.map, MissionOptions{}.query);
+  const std::vector<float> prompt = house.encoder.encode_text(object_prompt(object));
+  const std::vector<float> other = house.encoder.encode_text(other_prompt());
+  const ViewpointQueryResult r = query.run(house.graph, {house.encoder.id(), prompt, other});
+  EXPECT_FALSE(r.clusters.empty()) << object;
+  return r.clusters.empty() ? kStart : r.clusters.front().best.pose;
+}
+
+// The robot starts on the initial viewpoint, so no view on the way there can find the object
+// around the occluder: from the viewpoint it is hidden, and only the local search (eq. 6-7)
+// can move the robot to where it shows.
 TEST_F(EpisodeRunnerTest, AnOccluderMakesTheLocalSearchReplan) {
-  int replans = 0;
+  int replanned = 0;
   int vlpg_nav_successes = 0;
   int centering_only_successes = 0;
-  for (const char* object : {"oven", "television", "beanbag"}) {
+  const std::vector<std::string> objects = {"oven", "television", "beanbag"};
+  for (const std::string& object : objects) {
+    const EpisodeRunner runner(house_->world, "two_bedroom_house", house_->graph, house_->encoder,
+                               initial_viewpoint(*house_, object), {});
     const EpisodeRecord nav =
-        house_->runner.run({EvalMethod::kVlpgNav, object, Perturbation::kOccluded, 5});
+        runner.run({EvalMethod::kVlpgNav, object, Perturbation::kOccluded, 5});
     const EpisodeRecord centering =
-        house_->runner.run({EvalMethod::kVlpgCentering, object, Perturbation::kOccluded, 5});
+        runner.run({EvalMethod::kVlpgCentering, object, Perturbation::kOccluded, 5});
     expect_consistent(nav);
     expect_consistent(centering);
     EXPECT_EQ(centering.replans, 0) << "baseline 3 has no local search";
-    replans += nav.replans;
+    std::cout << object << ": VLPG-Nav " << nav.outcome << ", " << nav.replans
+              << " replans; VLPG + centering " << centering.outcome << "\n";
+    replanned += nav.replans > 0 ? 1 : 0;
     vlpg_nav_successes += nav.success ? 1 : 0;
     centering_only_successes += centering.success ? 1 : 0;
     if (nav.replans > 0) {
       EXPECT_TRUE(nav.probability_map.has_value()) << object;
+      EXPECT_EQ(nav.viewpoints.size(), static_cast<std::size_t>(nav.replans) + 1) << object;
     }
   }
-  EXPECT_GT(replans, 0);
-  EXPECT_GE(vlpg_nav_successes, centering_only_successes);
+  EXPECT_GE(replanned, 2) << "of " << objects.size() << " objects hidden from their viewpoint";
+  EXPECT_GT(vlpg_nav_successes, centering_only_successes);
 }
 
 TEST_F(EpisodeRunnerTest, FrontierBaselineExploresWithoutTheGraph) {
