@@ -4,11 +4,16 @@
 // 1 to 8 frames. CPU times are the whole process's (all threads of a pass).
 // Targets (issue 8): <= 120 ms per image, <= 10 ms per text on one core.
 #include <benchmark/benchmark.h>
+#include <time.h>
 
+#include <algorithm>
+#include <array>
 #include <chrono>
+#include <initializer_list>
 #include <map>
 #include <memory>
 #include <opencv2/core.hpp>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -120,6 +125,124 @@ void BM_Conv(benchmark::State& state) {
       benchmark::Counter(flop * 1e-9, benchmark::Counter::kIsIterationInvariantRate);
 }
 
+// RN50's image tower stage by stage, the per-layer side of ORT's node profile
+// (server/tools/clip_peer_bench/ort_profile.mjs): every convolution, pooling and projection of
+// the pass in its order, each with weights of its own (so they stream from memory as in a pass:
+// 150 MB, more than the L3), on one thread. Reports the median thread CPU ms per iteration of
+// each stage (stem, layer1..4, attnpool) and of each Bottleneck convolution kind over the
+// network (conv1 1x1, conv2 3x3, conv3 1x1 + shortcut, downsample 1x1, pool).
+class ResNetStages {
+ public:
+  explicit ResNetStages(SimdLevel level) : level_(level) {
+    stem_ = {conv(3, 32, 3, 2), conv(32, 32, 3, 1), conv(32, 64, 3, 1)};
+    int inplanes = 64;
+    for (int stage = 0; stage < 4; ++stage) {
+      const int planes = 64 << stage;
+      for (int i = 0; i < kLayers[stage]; ++i) {
+        Block block{conv(inplanes, planes, 1, 1), conv(planes, planes, 3, 1),
+                    conv(planes, 4 * planes, 1, 1), stage > 0 && i == 0 ? 2 : 1, std::nullopt};
+        if (i == 0) block.downsample = conv(inplanes, 4 * planes, 1, 1);
+        blocks_[stage].push_back(std::move(block));
+        inplanes = 4 * planes;
+      }
+    }
+    for (Linear* linear : {&q_, &k_, &v_}) *linear = projection(2048, 2048);
+    c_ = projection(2048, 1024);
+  }
+
+  // One pass over 'image'; adds each part's thread CPU seconds to 'seconds'.
+  void run(const FeatureMap& image, ClipThreadPool& pool, std::map<std::string, double>& seconds) {
+    FeatureMap x = image;
+    timed(seconds, {"stem"}, [&] {
+      for (const Conv2d& c : stem_) x = apply(c, x, pool, true);
+      x = average_pool(x, 2);
+    });
+    for (int stage = 0; stage < 4; ++stage) {
+      const std::string name = "layer" + std::to_string(stage + 1);
+      for (const Block& b : blocks_[stage]) {
+        FeatureMap out, shortcut = x;
+        timed(seconds, {name, "conv1"}, [&] { out = apply(b.conv1, x, pool, true); });
+        timed(seconds, {name, "conv2"}, [&] { out = apply(b.conv2, out, pool, true); });
+        timed(seconds, {name, "pool"}, [&] {
+          if (b.stride > 1) out = average_pool(out, b.stride);
+          if (b.stride > 1) shortcut = average_pool(x, b.stride);
+        });
+        if (b.downsample) {
+          timed(seconds, {name, "downsample"},
+                [&] { shortcut = apply(*b.downsample, shortcut, pool); });
+        }
+        timed(seconds, {name, "conv3"},
+              [&] { x = apply_residual_relu(b.conv3, out, std::move(shortcut), pool); });
+      }
+    }
+    timed(seconds, {"attnpool"}, [&] {
+      RowMatrix tokens(1 + x.pixels.rows(), x.pixels.cols());
+      tokens.row(0) = x.pixels.colwise().mean();
+      tokens.bottomRows(x.pixels.rows()) = x.pixels;
+      const RowMatrix pooled =
+          multi_head_attention(apply(q_, tokens.topRows(1), pool), apply(k_, tokens, pool),
+                               apply(v_, tokens, pool), 32, false, pool, level_);
+      benchmark::DoNotOptimize(apply(c_, pooled, pool));
+    });
+  }
+
+ private:
+  static constexpr std::array<int, 4> kLayers = {3, 4, 6, 3};
+  struct Block {
+    Conv2d conv1, conv2, conv3;
+    int stride;
+    std::optional<Conv2d> downsample;
+  };
+
+  static double thread_seconds() {
+    timespec t{};
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return static_cast<double>(t.tv_sec) + static_cast<double>(t.tv_nsec) * 1e-9;
+  }
+  template <typename Fn>
+  static void timed(std::map<std::string, double>& seconds,
+                    std::initializer_list<std::string> names, Fn fn) {
+    const double t0 = thread_seconds();
+    fn();
+    const double elapsed = thread_seconds() - t0;
+    for (const std::string& name : names) seconds[name] += elapsed;
+  }
+  Conv2d conv(int in, int out, int kernel, int stride) const {
+    const RowMatrix weight =
+        RowMatrix::Random(out, kernel * kernel * in) / static_cast<float>(kernel * kernel * in);
+    return Conv2d{{PackedMatrix(weight, level_), Eigen::RowVectorXf::Random(out) * 0.1f},
+                  in,
+                  kernel,
+                  stride,
+                  kernel / 2};
+  }
+  Linear projection(int in, int out) const {
+    const RowMatrix weight = RowMatrix::Random(out, in) / static_cast<float>(in);
+    return Linear{PackedMatrix(weight, level_), Eigen::RowVectorXf::Random(out) * 0.1f};
+  }
+
+  SimdLevel level_;
+  std::vector<Conv2d> stem_;
+  std::array<std::vector<Block>, 4> blocks_;
+  Linear q_, k_, v_, c_;
+};
+
+void BM_ResNetStages(benchmark::State& state) {
+  ResNetStages net(resolve_clip_simd_level(SimdLevel::kAuto));
+  const FeatureMap image{224, 224, RowMatrix::Random(224 * 224, 3)};
+  ClipThreadPool pool(1);
+  std::map<std::string, std::vector<double>> samples;
+  for (auto _ : state) {
+    std::map<std::string, double> seconds;
+    net.run(image, pool, seconds);
+    for (const auto& [name, s] : seconds) samples[name].push_back(s);
+  }
+  for (auto& [name, s] : samples) {
+    std::nth_element(s.begin(), s.begin() + s.size() / 2, s.end());
+    state.counters[name + "_ms"] = s[s.size() / 2] * 1e3;
+  }
+}
+
 BENCHMARK(BM_Conv)
     ->ArgNames({"side", "in", "out", "k", "s"})
     ->Args({224, 3, 32, 3, 2})
@@ -138,6 +261,7 @@ BENCHMARK(BM_Conv)
     ->Args({14, 1024, 256, 1, 1})
     ->Args({7, 2048, 512, 1, 1})
     ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ResNetStages)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
 BENCHMARK(BM_EncodeImage)
     ->ArgNames({"rn50", "threads"})
     ->ArgsProduct({{kVitB32, kRN50}, {1, 2}})
