@@ -102,7 +102,8 @@ void BM_Detect(benchmark::State& state) {
 
 // One of RN50's convolutions alone, at the SIMD level this CPU picks (or VLPG_SIMD): a
 // range(0) x range(0) image of range(1) channels to range(2), kernel range(3), stride range(4),
-// padding kernel / 2, with ReLU. Reports GFLOP/s (2 per multiply-add).
+// padding kernel / 2, with ReLU, in Winograd form if range(5). Reports GFLOP/s of the direct
+// convolution's 2 FLOP per multiply-add (so Winograd's fewer products show as a higher rate).
 void BM_Conv(benchmark::State& state) {
   const int side = static_cast<int>(state.range(0));
   const int in = static_cast<int>(state.range(1));
@@ -110,12 +111,9 @@ void BM_Conv(benchmark::State& state) {
   const int kernel = static_cast<int>(state.range(3));
   const int stride = static_cast<int>(state.range(4));
   const RowMatrix weight = RowMatrix::Random(out, kernel * kernel * in);
-  const Conv2d conv{{PackedMatrix(weight, resolve_clip_simd_level(SimdLevel::kAuto)),
-                     Eigen::RowVectorXf::Random(out)},
-                    in,
-                    kernel,
-                    stride,
-                    kernel / 2};
+  const Conv2d conv =
+      make_conv(weight, Eigen::RowVectorXf::Random(out), in, kernel, stride, kernel / 2,
+                resolve_clip_simd_level(SimdLevel::kAuto), state.range(5) != 0);
   const FeatureMap x{side, side, RowMatrix::Random(side * side, in)};
   ClipThreadPool pool(1);
   for (auto _ : state) benchmark::DoNotOptimize(apply(conv, x, pool, true));
@@ -134,14 +132,19 @@ void BM_Conv(benchmark::State& state) {
 class ResNetStages {
  public:
   explicit ResNetStages(SimdLevel level) : level_(level) {
-    stem_ = {conv(3, 32, 3, 2), conv(32, 32, 3, 1), conv(32, 64, 3, 1)};
+    // As ClipModifiedResNet builds them: 3x3 stride-1 convolutions in Winograd form from
+    // kWinogradMinSide on.
+    stem_ = {conv(3, 32, 3, 2, 112), conv(32, 32, 3, 1, 112), conv(32, 64, 3, 1, 112)};
     int inplanes = 64;
+    int side = 56;
     for (int stage = 0; stage < 4; ++stage) {
       const int planes = 64 << stage;
       for (int i = 0; i < kLayers[stage]; ++i) {
-        Block block{conv(inplanes, planes, 1, 1), conv(planes, planes, 3, 1),
-                    conv(planes, 4 * planes, 1, 1), stage > 0 && i == 0 ? 2 : 1, std::nullopt};
-        if (i == 0) block.downsample = conv(inplanes, 4 * planes, 1, 1);
+        Block block{conv(inplanes, planes, 1, 1, side), conv(planes, planes, 3, 1, side),
+                    conv(planes, 4 * planes, 1, 1, side), stage > 0 && i == 0 ? 2 : 1,
+                    std::nullopt};
+        if (i == 0) block.downsample = conv(inplanes, 4 * planes, 1, 1, side);
+        side /= block.stride;
         blocks_[stage].push_back(std::move(block));
         inplanes = 4 * planes;
       }
@@ -153,25 +156,28 @@ class ResNetStages {
   // One pass over 'image'; adds each part's thread CPU seconds to 'seconds'.
   void run(const FeatureMap& image, ClipThreadPool& pool, std::map<std::string, double>& seconds) {
     FeatureMap x = image;
-    timed(seconds, {"stem"}, [&] {
-      for (const Conv2d& c : stem_) x = apply(c, x, pool, true);
-      x = average_pool(x, 2);
-    });
+    for (std::size_t i = 0; i < stem_.size(); ++i) {
+      timed(seconds, {"stem", "stem.conv" + std::to_string(i + 1)},
+            [&] { x = apply(stem_[i], x, pool, true); });
+    }
+    timed(seconds, {"stem", "pool"}, [&] { x = average_pool(x, 2); });
     for (int stage = 0; stage < 4; ++stage) {
       const std::string name = "layer" + std::to_string(stage + 1);
       for (const Block& b : blocks_[stage]) {
         FeatureMap out, shortcut = x;
-        timed(seconds, {name, "conv1"}, [&] { out = apply(b.conv1, x, pool, true); });
-        timed(seconds, {name, "conv2"}, [&] { out = apply(b.conv2, out, pool, true); });
-        timed(seconds, {name, "pool"}, [&] {
+        timed(seconds, {name, "conv1", name + ".conv1"},
+              [&] { out = apply(b.conv1, x, pool, true); });
+        timed(seconds, {name, "conv2", name + ".conv2"},
+              [&] { out = apply(b.conv2, out, pool, true); });
+        timed(seconds, {name, "pool", name + ".pool"}, [&] {
           if (b.stride > 1) out = average_pool(out, b.stride);
           if (b.stride > 1) shortcut = average_pool(x, b.stride);
         });
         if (b.downsample) {
-          timed(seconds, {name, "downsample"},
+          timed(seconds, {name, "downsample", name + ".downsample"},
                 [&] { shortcut = apply(*b.downsample, shortcut, pool); });
         }
-        timed(seconds, {name, "conv3"},
+        timed(seconds, {name, "conv3", name + ".conv3"},
               [&] { x = apply_residual_relu(b.conv3, out, std::move(shortcut), pool); });
       }
     }
@@ -207,14 +213,13 @@ class ResNetStages {
     const double elapsed = thread_seconds() - t0;
     for (const std::string& name : names) seconds[name] += elapsed;
   }
-  Conv2d conv(int in, int out, int kernel, int stride) const {
+  // A convolution over a 'side' px image.
+  Conv2d conv(int in, int out, int kernel, int stride, int side) const {
     const RowMatrix weight =
         RowMatrix::Random(out, kernel * kernel * in) / static_cast<float>(kernel * kernel * in);
-    return Conv2d{{PackedMatrix(weight, level_), Eigen::RowVectorXf::Random(out) * 0.1f},
-                  in,
-                  kernel,
-                  stride,
-                  kernel / 2};
+    const bool winograd = kernel == 3 && stride == 1 && side >= kWinogradMinSide;
+    return make_conv(weight, Eigen::RowVectorXf::Random(out) * 0.1f, in, kernel, stride, kernel / 2,
+                     level_, winograd);
   }
   Linear projection(int in, int out) const {
     const RowMatrix weight = RowMatrix::Random(out, in) / static_cast<float>(in);
@@ -244,22 +249,18 @@ void BM_ResNetStages(benchmark::State& state) {
 }
 
 BENCHMARK(BM_Conv)
-    ->ArgNames({"side", "in", "out", "k", "s"})
-    ->Args({224, 3, 32, 3, 2})
-    ->Args({112, 32, 32, 3, 1})
-    ->Args({112, 32, 64, 3, 1})
-    ->Args({56, 64, 64, 3, 1})
-    ->Args({56, 128, 128, 3, 1})
-    ->Args({28, 128, 128, 3, 1})
-    ->Args({28, 256, 256, 3, 1})
-    ->Args({14, 256, 256, 3, 1})
-    ->Args({14, 512, 512, 3, 1})
-    ->Args({7, 512, 512, 3, 1})
-    ->Args({56, 64, 256, 1, 1})
-    ->Args({56, 256, 64, 1, 1})
-    ->Args({28, 512, 128, 1, 1})
-    ->Args({14, 1024, 256, 1, 1})
-    ->Args({7, 2048, 512, 1, 1})
+    ->ArgNames({"side", "in", "out", "k", "s", "wino"})
+    ->Args({224, 3, 32, 3, 2, 0})
+    ->ArgsProduct({{112}, {32}, {32, 64}, {3}, {1}, {0, 1}})
+    ->ArgsProduct({{56}, {64}, {64}, {3}, {1}, {0, 1}})
+    ->ArgsProduct({{56, 28}, {128}, {128}, {3}, {1}, {0, 1}})
+    ->ArgsProduct({{28, 14}, {256}, {256}, {3}, {1}, {0, 1}})
+    ->ArgsProduct({{14, 7}, {512}, {512}, {3}, {1}, {0, 1}})
+    ->Args({56, 64, 256, 1, 1, 0})
+    ->Args({56, 256, 64, 1, 1, 0})
+    ->Args({28, 512, 128, 1, 1, 0})
+    ->Args({14, 1024, 256, 1, 1, 0})
+    ->Args({7, 2048, 512, 1, 1, 0})
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ResNetStages)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime();
 BENCHMARK(BM_EncodeImage)

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <stdexcept>
+#include <utility>
 #include <vector>
 
 namespace vlpg {
@@ -54,7 +56,8 @@ RowMatrix apply_indirect(const Conv2d& conv, const FeatureMap& x, int out_height
 }  // namespace
 
 Conv2d load_conv_bn(const TensorMap& weights, const std::string& conv, const std::string& bn,
-                    int in, int out, int kernel, int stride, int padding, SimdLevel simd) {
+                    int in, int out, int kernel, int stride, int padding, SimdLevel simd,
+                    bool winograd) {
   const int taps = kernel * kernel;
   const RowMatrix raw = load_matrix(weights, conv + ".weight", out, in * taps);  // (in, ky, kx)
   const Eigen::RowVectorXf gamma = load_vector(weights, bn + ".weight", out);
@@ -71,7 +74,26 @@ Conv2d load_conv_bn(const TensorMap& weights, const std::string& conv, const std
     folded.row(o) *= scale;
     bias[o] = beta[o] - mean[o] * scale;
   }
-  return Conv2d{{PackedMatrix(folded, simd), std::move(bias)}, in, kernel, stride, padding};
+  return make_conv(folded, std::move(bias), in, kernel, stride, padding, simd, winograd);
+}
+
+Conv2d make_conv(const RowMatrix& weight, Eigen::RowVectorXf bias, int in, int kernel, int stride,
+                 int padding, SimdLevel simd, bool winograd) {
+  if (!winograd) {
+    return Conv2d{{PackedMatrix(weight, simd), std::move(bias)}, in, kernel, stride, padding, {}};
+  }
+  if (kernel != 3 || stride != 1 || padding != 1) {
+    throw std::invalid_argument("winograd: needs kernel 3, stride 1, padding 1, not kernel " +
+                                std::to_string(kernel) + ", stride " + std::to_string(stride) +
+                                ", padding " + std::to_string(padding));
+  }
+  return Conv2d{
+      {},
+      in,
+      kernel,
+      stride,
+      padding,
+      std::make_shared<const WinogradConv>(winograd_conv(weight, std::move(bias), in, simd))};
 }
 
 FeatureMap apply(const Conv2d& conv, const FeatureMap& x, ClipThreadPool& pool, bool relu) {
@@ -79,7 +101,9 @@ FeatureMap apply(const Conv2d& conv, const FeatureMap& x, ClipThreadPool& pool, 
   FeatureMap y;
   y.height = (x.height + 2 * conv.padding - conv.kernel) / conv.stride + 1;
   y.width = (x.width + 2 * conv.padding - conv.kernel) / conv.stride + 1;
-  if (conv.kernel == 1 && conv.stride == 1 && conv.padding == 0) {
+  if (conv.winograd) {
+    y.pixels = apply_winograd(*conv.winograd, x.pixels, x.height, x.width, pool, relu);
+  } else if (conv.kernel == 1 && conv.stride == 1 && conv.padding == 0) {
     y.pixels = apply(conv.linear, x.pixels, pool, activation);
   } else {
     y.pixels = apply_indirect(conv, x, y.height, y.width, pool, activation);

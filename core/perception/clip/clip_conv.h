@@ -1,9 +1,11 @@
 #ifndef VLPG_CORE_PERCEPTION_CLIP_CLIP_CONV_H_
 #define VLPG_CORE_PERCEPTION_CLIP_CLIP_CONV_H_
 
+#include <memory>
 #include <string>
 
 #include "core/perception/clip/clip_ops.h"
+#include "core/perception/clip/clip_winograd.h"
 #include "core/perception/clip/safetensors.h"
 
 namespace vlpg {
@@ -15,21 +17,30 @@ struct FeatureMap {
   RowMatrix pixels;  // height*width x channels.
 };
 
-// A square 2-D convolution with its eval-mode BatchNorm folded in: a GEMM (1x1) or an indirect
-// GEMM over the taps (k x k, any stride).
+// A square 2-D convolution with its eval-mode BatchNorm folded in: a GEMM (1x1), an indirect
+// GEMM over the taps (k x k, any stride), or for a 3x3 stride-1 padding-1 convolution loaded
+// with 'winograd' Winograd's F(2x2, 3x3) (then 'linear' is empty: the weights live in
+// 'winograd' only).
 struct Conv2d {
   Linear linear;  // out x kernel*kernel*in, columns ordered (ky, kx, in).
   int in = 0;
   int kernel = 1;
   int stride = 1;
   int padding = 0;
+  std::shared_ptr<const WinogradConv> winograd;  // Set: runs as apply_winograd.
 };
 
 // Loads the bias-free conv "<conv>.weight" (out x in x k x k) and folds the BatchNorm
 // "<bn>.{weight,bias,running_mean,running_var}" (eps 1e-5) into it.
-// The folded weights are packed for the kernels of 'simd'.
+// The folded weights are packed for the kernels of 'simd', as Winograd filters if 'winograd'
+// (only for kernel 3, stride 1, padding 1: std::invalid_argument otherwise).
 Conv2d load_conv_bn(const TensorMap& weights, const std::string& conv, const std::string& bn,
-                    int in, int out, int kernel, int stride, int padding, SimdLevel simd);
+                    int in, int out, int kernel, int stride, int padding, SimdLevel simd,
+                    bool winograd = false);
+// The convolution of the folded 'weight' (out x (ky, kx, in)) and 'bias', packed for 'simd' as
+// load_conv_bn packs it.
+Conv2d make_conv(const RowMatrix& weight, Eigen::RowVectorXf bias, int in, int kernel, int stride,
+                 int padding, SimdLevel simd, bool winograd = false);
 
 // 'conv' applied to 'x', then max(., 0) if 'relu' (in the GEMM's epilogue: no extra pass).
 FeatureMap apply(const Conv2d& conv, const FeatureMap& x, ClipThreadPool& pool, bool relu = false);

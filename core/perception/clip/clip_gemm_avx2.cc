@@ -4,6 +4,7 @@
 
 #include "core/perception/clip/clip_activation.h"
 #include "core/perception/clip/clip_gemm_kernels.h"
+#include "core/perception/clip/clip_winograd_kernels.h"
 
 #define VLPG_TARGET_AVX2 __attribute__((target("avx2,fma")))
 
@@ -126,10 +127,24 @@ void avx2_tile(const GemmTile& t) {
   with_rows<kMaxRows>(t.rows, [&]<int kRows>() { tile_rows<kRows>(t); });
 }
 
+// Winograd's transforms on 8 channels at a time.
+using WinogradVector = float __attribute__((vector_size(32)));
+
+VLPG_TARGET_AVX2 void avx2_winograd_input(const float* const* patch, int channels,
+                                          float* const* points) {
+  winograd_internal::transform_input<WinogradVector>(patch, channels, points);
+}
+
+VLPG_TARGET_AVX2 void avx2_winograd_output(const float* const* points, const float* bias,
+                                           int channels, bool relu, float* const* pixels) {
+  winograd_internal::transform_output<WinogradVector>(points, bias, channels, relu, pixels);
+}
+
 }  // namespace
 
 namespace simd_internal {
 GemmKernel avx2_gemm_kernel() { return {&avx2_tile, kMaxRows}; }
+WinogradKernel avx2_winograd_kernel() { return {&avx2_winograd_input, &avx2_winograd_output}; }
 }  // namespace simd_internal
 
 }  // namespace vlpg

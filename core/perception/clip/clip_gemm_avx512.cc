@@ -11,6 +11,7 @@
 
 #include "core/perception/clip/clip_activation.h"
 #include "core/perception/clip/clip_gemm_kernels.h"
+#include "core/perception/clip/clip_winograd_kernels.h"
 
 #define VLPG_TARGET_AVX512 __attribute__((target("avx512f,avx512bw,avx512vl,avx2,fma")))
 
@@ -110,10 +111,26 @@ void avx512_tile(const GemmTile& t) {
   with_rows<kMaxRows>(t.rows, [&]<int kRows>() { tile_rows<kRows>(t); });
 }
 
+// Winograd's transforms on 16 channels at a time.
+using WinogradVector = float __attribute__((vector_size(64)));
+
+VLPG_TARGET_AVX512 void avx512_winograd_input(const float* const* patch, int channels,
+                                              float* const* points) {
+  winograd_internal::transform_input<WinogradVector>(patch, channels, points);
+}
+
+VLPG_TARGET_AVX512 void avx512_winograd_output(const float* const* points, const float* bias,
+                                               int channels, bool relu, float* const* pixels) {
+  winograd_internal::transform_output<WinogradVector>(points, bias, channels, relu, pixels);
+}
+
 }  // namespace
 
 namespace simd_internal {
 GemmKernel avx512_gemm_kernel() { return {&avx512_tile, kMaxRows}; }
+WinogradKernel avx512_winograd_kernel() {
+  return {&avx512_winograd_input, &avx512_winograd_output};
+}
 }  // namespace simd_internal
 
 }  // namespace vlpg

@@ -1,6 +1,7 @@
 // The portable GEMM tile: plain C++ that the compiler vectorises for the baseline ISA (SSE2).
 #include "core/perception/clip/clip_activation.h"
 #include "core/perception/clip/clip_gemm_kernels.h"
+#include "core/perception/clip/clip_winograd_kernels.h"
 
 namespace vlpg {
 namespace {
@@ -34,10 +35,25 @@ void scalar_tile(const GemmTile& t) {
   }
 }
 
+// Winograd's transforms on 4 channels at a time.
+using WinogradVector = float __attribute__((vector_size(16)));
+
+void scalar_winograd_input(const float* const* patch, int channels, float* const* points) {
+  winograd_internal::transform_input<WinogradVector>(patch, channels, points);
+}
+
+void scalar_winograd_output(const float* const* points, const float* bias, int channels, bool relu,
+                            float* const* pixels) {
+  winograd_internal::transform_output<WinogradVector>(points, bias, channels, relu, pixels);
+}
+
 }  // namespace
 
 namespace simd_internal {
 GemmKernel scalar_gemm_kernel() { return {&scalar_tile, kMaxRows}; }
+WinogradKernel scalar_winograd_kernel() {
+  return {&scalar_winograd_input, &scalar_winograd_output};
+}
 }  // namespace simd_internal
 
 }  // namespace vlpg

@@ -15,19 +15,23 @@ ClipModifiedResNet::ClipModifiedResNet(const TensorMap& weights, const ClipConfi
                                        SimdLevel simd)
     : grid_(config.image_resolution / 32), heads_(config.vision_heads) {
   const int width = config.vision_width;
+  // The 3x3 stride-1 convolutions run in Winograd form where their image is large enough.
+  const int stem_side = config.image_resolution / 2;
   stem_.push_back(load_conv_bn(weights, "visual.conv1", "visual.bn1", 3, width / 2, 3, 2, 1, simd));
-  stem_.push_back(
-      load_conv_bn(weights, "visual.conv2", "visual.bn2", width / 2, width / 2, 3, 1, 1, simd));
-  stem_.push_back(
-      load_conv_bn(weights, "visual.conv3", "visual.bn3", width / 2, width, 3, 1, 1, simd));
+  stem_.push_back(load_conv_bn(weights, "visual.conv2", "visual.bn2", width / 2, width / 2, 3, 1, 1,
+                               simd, stem_side >= kWinogradMinSide));
+  stem_.push_back(load_conv_bn(weights, "visual.conv3", "visual.bn3", width / 2, width, 3, 1, 1,
+                               simd, stem_side >= kWinogradMinSide));
   int inplanes = width;
+  int side = stem_side / 2;  // Of each Bottleneck's input (and its conv2, which pools after).
   for (int stage = 0; stage < 4; ++stage) {
     const int planes = width << stage;
     for (int i = 0; i < config.resnet_layers[stage]; ++i) {
       const std::string p = "visual.layer" + std::to_string(stage + 1) + "." + std::to_string(i);
       Bottleneck block{
           load_conv_bn(weights, p + ".conv1", p + ".bn1", inplanes, planes, 1, 1, 0, simd),
-          load_conv_bn(weights, p + ".conv2", p + ".bn2", planes, planes, 3, 1, 1, simd),
+          load_conv_bn(weights, p + ".conv2", p + ".bn2", planes, planes, 3, 1, 1, simd,
+                       side >= kWinogradMinSide),
           load_conv_bn(weights, p + ".conv3", p + ".bn3", planes, planes * kExpansion, 1, 1, 0,
                        simd),
           (stage > 0 && i == 0) ? 2 : 1, std::nullopt};
@@ -35,6 +39,7 @@ ClipModifiedResNet::ClipModifiedResNet(const TensorMap& weights, const ClipConfi
         block.downsample = load_conv_bn(weights, p + ".downsample.0", p + ".downsample.1", inplanes,
                                         planes * kExpansion, 1, 1, 0, simd);
       }
+      side /= block.stride;
       blocks_.push_back(std::move(block));
       inplanes = planes * kExpansion;
     }

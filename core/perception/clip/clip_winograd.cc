@@ -1,0 +1,154 @@
+#include "core/perception/clip/clip_winograd.h"
+
+#include <algorithm>
+#include <cassert>
+#include <utility>
+#include <vector>
+
+namespace vlpg {
+namespace {
+
+constexpr int kTaps = 3;  // The filter side F(2x2, 3x3) is for.
+constexpr std::size_t kChunkBytes = std::size_t{768}
+                                    << 10;  // Half of a Zen 4/5 core's L2 and more.
+constexpr int kMinChunkTiles = 96;          // 8 AVX-512 row tiles.
+
+// The input patch of tile (ty, tx): pointers to its 4x4 pixels (row-major), or to 'zeros' where
+// the patch reaches into the padding.
+std::array<const float*, kWinogradPoints> patch(const RowMatrix& x, int height, int width, int ty,
+                                                int tx, const float* zeros) {
+  std::array<const float*, kWinogradPoints> pixels{};
+  for (int i = 0; i < kWinogradInput; ++i) {
+    const int iy = ty * kWinogradOutput - 1 + i;
+    for (int j = 0; j < kWinogradInput; ++j) {
+      const int ix = tx * kWinogradOutput - 1 + j;
+      const bool inside = iy >= 0 && iy < height && ix >= 0 && ix < width;
+      pixels[i * kWinogradInput + j] = inside ? x.row(iy * width + ix).data() : zeros;
+    }
+  }
+  return pixels;
+}
+
+// Tiles per chunk for 'in' -> 'out' channels: the chunk's transformed inputs and GEMM outputs
+// (16 points each) stay in L2 between the transforms and the GEMMs, but a chunk keeps enough
+// rows for full GEMM tiles and for its share of each weight read.
+int chunk_tiles(int in, int out) {
+  const int fit = static_cast<int>(kChunkBytes / (sizeof(float) * kWinogradPoints * (in + out)));
+  return std::max(kMinChunkTiles, fit);
+}
+
+}  // namespace
+
+WinogradConv winograd_conv(const RowMatrix& weight, Eigen::RowVectorXf bias, int in,
+                           SimdLevel simd) {
+  assert(weight.cols() == kTaps * kTaps * in);
+  const auto out = static_cast<int>(weight.rows());
+  // U = G g G^T with G = [1 0 0; 1/2 1/2 1/2; 1/2 -1/2 1/2; 0 0 1], for each (out, in) pair.
+  std::array<RowMatrix, kWinogradPoints> u;
+  for (RowMatrix& point : u) point.resize(out, in);
+  for (int o = 0; o < out; ++o) {
+    for (int c = 0; c < in; ++c) {
+      const auto g = [&](int ky, int kx) { return weight(o, (ky * kTaps + kx) * in + c); };
+      float gg[kWinogradInput][kTaps];  // G g.
+      for (int kx = 0; kx < kTaps; ++kx) {
+        gg[0][kx] = g(0, kx);
+        gg[1][kx] = 0.5f * (g(0, kx) + g(1, kx) + g(2, kx));
+        gg[2][kx] = 0.5f * (g(0, kx) - g(1, kx) + g(2, kx));
+        gg[3][kx] = g(2, kx);
+      }
+      for (int a = 0; a < kWinogradInput; ++a) {
+        u[a * 4 + 0](o, c) = gg[a][0];
+        u[a * 4 + 1](o, c) = 0.5f * (gg[a][0] + gg[a][1] + gg[a][2]);
+        u[a * 4 + 2](o, c) = 0.5f * (gg[a][0] - gg[a][1] + gg[a][2]);
+        u[a * 4 + 3](o, c) = gg[a][2];
+      }
+    }
+  }
+  WinogradConv conv;
+  conv.kernel = winograd_kernel(simd);
+  for (int k = 0; k < kWinogradPoints; ++k) {
+    conv.points[k] = PackedMatrix(u[k], simd);
+    u[k] = RowMatrix();  // Packed: one transformed copy at a time besides the packed ones.
+  }
+  conv.bias = std::move(bias);
+  return conv;
+}
+
+WinogradKernel winograd_kernel(SimdLevel level) {
+  switch (level) {
+    case SimdLevel::kAvx512:
+      return simd_internal::avx512_winograd_kernel();
+    case SimdLevel::kAvx2:
+      return simd_internal::avx2_winograd_kernel();
+    case SimdLevel::kScalar:
+    case SimdLevel::kAuto:
+      break;
+  }
+  return simd_internal::scalar_winograd_kernel();
+}
+
+RowMatrix apply_winograd(const WinogradConv& conv, const RowMatrix& x, int height, int width,
+                         ClipThreadPool& pool, bool relu) {
+  const int in = conv.points[0].in();
+  const int out = conv.points[0].out();
+  assert(x.rows() == height * width && x.cols() == in);
+  const int tiles_x = (width + kWinogradOutput - 1) / kWinogradOutput;
+  const int tiles = (height + kWinogradOutput - 1) / kWinogradOutput * tiles_x;
+  // Chunks of tiles, a multiple of the threads when there are enough to go round.
+  int chunks = (tiles + chunk_tiles(in, out) - 1) / chunk_tiles(in, out);
+  if (chunks >= pool.size()) chunks = (chunks + pool.size() - 1) / pool.size() * pool.size();
+  const int chunk = (tiles + chunks - 1) / chunks;
+  const std::vector<float> zeros(static_cast<std::size_t>(in), 0.0f);
+  RowMatrix y(height * width, out);
+  // Chunks [first, last): input transform, 16 GEMMs (over 'gemm_pool' if given), output
+  // transform. Point k of a chunk of n tiles is rows [k * n, (k + 1) * n) of 'v' and 'm'.
+  const auto run = [&](int first, int last, ClipThreadPool* gemm_pool) {
+    RowMatrix v(static_cast<Eigen::Index>(kWinogradPoints) * chunk, in);
+    RowMatrix m(static_cast<Eigen::Index>(kWinogradPoints) * chunk, out);
+    std::array<const float*, kWinogradPoints> from{};
+    std::array<float*, kWinogradPoints> to{};
+    for (int c = first; c < last; ++c) {
+      const int t0 = c * chunk;
+      const int n = std::min(chunk, tiles - t0);
+      for (int t = t0; t < t0 + n; ++t) {
+        from = patch(x, height, width, t / tiles_x, t % tiles_x, zeros.data());
+        for (int k = 0; k < kWinogradPoints; ++k) to[k] = v.row(k * n + t - t0).data();
+        conv.kernel.input(from.data(), in, to.data());
+      }
+      for (int k = 0; k < kWinogradPoints; ++k) {
+        const GemmInput input{v.row(k * n).data(), static_cast<std::size_t>(in), n, in, 0};
+        float* product = m.row(k * n).data();
+        if (gemm_pool != nullptr) {
+          gemm(conv.points[k], input, GemmEpilogue{}, product, static_cast<std::size_t>(out),
+               *gemm_pool);
+        } else {
+          conv.points[k].multiply(input, 0, out, product, static_cast<std::size_t>(out));
+        }
+      }
+      for (int t = t0; t < t0 + n; ++t) {
+        for (int k = 0; k < kWinogradPoints; ++k) from[k] = m.row(k * n + t - t0).data();
+        const int ty = t / tiles_x;
+        const int tx = t % tiles_x;
+        std::array<float*, kWinogradOutput * kWinogradOutput> pixels{};
+        for (int i = 0; i < kWinogradOutput; ++i) {
+          for (int j = 0; j < kWinogradOutput; ++j) {
+            const int py = ty * kWinogradOutput + i;
+            const int px = tx * kWinogradOutput + j;
+            pixels[i * kWinogradOutput + j] =
+                py < height && px < width ? y.row(py * width + px).data() : nullptr;
+          }
+        }
+        conv.kernel.output(from.data(), conv.bias.data(), out, relu, pixels.data());
+      }
+    }
+  };
+  // Whole chunks per thread where there are enough; else one chunk at a time, its GEMMs split.
+  if (chunks >= pool.size()) {
+    parallel_for(pool, chunks, [&](int first, int last) { run(first, last, nullptr); });
+  } else {
+    run(0, chunks, &pool);
+  }
+  return y;
+}
+
+}  // namespace vlpg
