@@ -164,18 +164,22 @@ class ResNetStages {
     for (int stage = 0; stage < 4; ++stage) {
       const std::string name = "layer" + std::to_string(stage + 1);
       for (const Block& b : blocks_[stage]) {
-        FeatureMap out, shortcut = x;
+        FeatureMap out;
         timed(seconds, {name, "conv1", name + ".conv1"},
               [&] { out = apply(b.conv1, x, pool, true); });
         timed(seconds, {name, "conv2", name + ".conv2"},
               [&] { out = apply(b.conv2, out, pool, true); });
         timed(seconds, {name, "pool", name + ".pool"}, [&] {
           if (b.stride > 1) out = average_pool(out, b.stride);
-          if (b.stride > 1) shortcut = average_pool(x, b.stride);
+          if (b.stride > 1) x = average_pool(x, b.stride);
         });
+        // The identity shortcut is 'x' itself, as in ClipModifiedResNet::forward.
+        FeatureMap shortcut;
         if (b.downsample) {
           timed(seconds, {name, "downsample", name + ".downsample"},
-                [&] { shortcut = apply(*b.downsample, shortcut, pool); });
+                [&] { shortcut = apply(*b.downsample, x, pool); });
+        } else {
+          shortcut = std::move(x);
         }
         timed(seconds, {name, "conv3", name + ".conv3"},
               [&] { x = apply_residual_relu(b.conv3, out, std::move(shortcut), pool); });

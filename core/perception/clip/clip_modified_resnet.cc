@@ -53,12 +53,13 @@ ClipModifiedResNet::ClipModifiedResNet(const TensorMap& weights, const ClipConfi
   c_proj_ = load_linear(weights, "visual.attnpool.c_proj", embed, config.embed_dim, simd);
 }
 
-FeatureMap ClipModifiedResNet::forward(const Bottleneck& block, const FeatureMap& x,
+FeatureMap ClipModifiedResNet::forward(const Bottleneck& block, FeatureMap x,
                                        ClipThreadPool& pool) const {
   FeatureMap out = apply(block.conv1, x, pool, true);
   out = apply(block.conv2, out, pool, true);
   if (block.stride > 1) out = average_pool(out, block.stride);
-  FeatureMap shortcut = !block.downsample ? x
+  // An identity shortcut is 'x' itself, moved (a copy cost 16 MB of memory traffic a pass).
+  FeatureMap shortcut = !block.downsample ? std::move(x)
                         : block.stride > 1
                             ? apply(*block.downsample, average_pool(x, block.stride), pool)
                             : apply(*block.downsample, x, pool);
@@ -74,7 +75,7 @@ FeatureMap ClipModifiedResNet::features(const ClipImage& image, ClipThreadPool& 
   }
   for (const Conv2d& conv : stem_) x = apply(conv, x, pool, true);
   x = average_pool(x, 2);
-  for (const Bottleneck& block : blocks_) x = forward(block, x, pool);
+  for (const Bottleneck& block : blocks_) x = forward(block, std::move(x), pool);
   assert(x.height == grid_ && x.width == grid_);
   return x;
 }

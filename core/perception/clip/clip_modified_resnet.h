@@ -35,7 +35,7 @@ class ClipModifiedResNet {
   };
 
   FeatureMap features(const ClipImage& image, ClipThreadPool& pool) const;
-  FeatureMap forward(const Bottleneck& block, const FeatureMap& x, ClipThreadPool& pool) const;
+  FeatureMap forward(const Bottleneck& block, FeatureMap x, ClipThreadPool& pool) const;
 
   int grid_;
   int heads_;
