@@ -100,53 +100,63 @@ RowMatrix apply_winograd(const WinogradConv& conv, const RowMatrix& x, int heigh
   const int chunk = (tiles + chunks - 1) / chunks;
   const std::vector<float> zeros(static_cast<std::size_t>(in), 0.0f);
   RowMatrix y(height * width, out);
-  // Chunks [first, last): input transform, 16 GEMMs (over 'gemm_pool' if given), output
-  // transform. Point k of a chunk of n tiles is rows [k * n, (k + 1) * n) of 'v' and 'm'.
-  const auto run = [&](int first, int last, ClipThreadPool* gemm_pool) {
-    RowMatrix v(static_cast<Eigen::Index>(kWinogradPoints) * chunk, in);
-    RowMatrix m(static_cast<Eigen::Index>(kWinogradPoints) * chunk, out);
-    std::array<const float*, kWinogradPoints> from{};
+  // A chunk's three steps, each over a part so that threads can share a chunk: the input
+  // transform of its tiles [a, b), the GEMMs of points [a, b), the output transform of tiles
+  // [a, b). Point k of a chunk of n tiles from tile t0 on is rows [k * n, (k + 1) * n) of 'v'
+  // and 'm'.
+  const auto transform_input = [&](RowMatrix& v, int t0, int n, int a, int b) {
     std::array<float*, kWinogradPoints> to{};
-    for (int c = first; c < last; ++c) {
-      const int t0 = c * chunk;
-      const int n = std::min(chunk, tiles - t0);
-      for (int t = t0; t < t0 + n; ++t) {
-        from = patch(x, height, width, t / tiles_x, t % tiles_x, zeros.data());
-        for (int k = 0; k < kWinogradPoints; ++k) to[k] = v.row(k * n + t - t0).data();
-        conv.kernel.input(from.data(), in, to.data());
-      }
-      for (int k = 0; k < kWinogradPoints; ++k) {
-        const GemmInput input{v.row(k * n).data(), static_cast<std::size_t>(in), n, in, 0};
-        float* product = m.row(k * n).data();
-        if (gemm_pool != nullptr) {
-          gemm(conv.points[k], input, GemmEpilogue{}, product, static_cast<std::size_t>(out),
-               *gemm_pool);
-        } else {
-          conv.points[k].multiply(input, 0, out, product, static_cast<std::size_t>(out));
-        }
-      }
-      for (int t = t0; t < t0 + n; ++t) {
-        for (int k = 0; k < kWinogradPoints; ++k) from[k] = m.row(k * n + t - t0).data();
-        const int ty = t / tiles_x;
-        const int tx = t % tiles_x;
-        std::array<float*, kWinogradOutput * kWinogradOutput> pixels{};
-        for (int i = 0; i < kWinogradOutput; ++i) {
-          for (int j = 0; j < kWinogradOutput; ++j) {
-            const int py = ty * kWinogradOutput + i;
-            const int px = tx * kWinogradOutput + j;
-            pixels[i * kWinogradOutput + j] =
-                py < height && px < width ? y.row(py * width + px).data() : nullptr;
-          }
-        }
-        conv.kernel.output(from.data(), conv.bias.data(), out, relu, pixels.data());
-      }
+    for (int t = t0 + a; t < t0 + b; ++t) {
+      const auto from = patch(x, height, width, t / tiles_x, t % tiles_x, zeros.data());
+      for (int k = 0; k < kWinogradPoints; ++k) to[k] = v.row(k * n + t - t0).data();
+      conv.kernel.input(from.data(), in, to.data());
     }
   };
-  // Whole chunks per thread where there are enough; else one chunk at a time, its GEMMs split.
+  const auto multiply = [&](const RowMatrix& v, RowMatrix& m, int n, int a, int b) {
+    for (int k = a; k < b; ++k) {
+      const GemmInput input{v.row(k * n).data(), static_cast<std::size_t>(in), n, in, 0};
+      conv.points[k].multiply(input, 0, out, m.row(k * n).data(), static_cast<std::size_t>(out));
+    }
+  };
+  const auto transform_output = [&](const RowMatrix& m, int t0, int n, int a, int b) {
+    std::array<const float*, kWinogradPoints> from{};
+    std::array<float*, kWinogradOutput * kWinogradOutput> pixels{};
+    for (int t = t0 + a; t < t0 + b; ++t) {
+      for (int k = 0; k < kWinogradPoints; ++k) from[k] = m.row(k * n + t - t0).data();
+      for (int i = 0; i < kWinogradOutput; ++i) {
+        for (int j = 0; j < kWinogradOutput; ++j) {
+          const int py = t / tiles_x * kWinogradOutput + i;
+          const int px = t % tiles_x * kWinogradOutput + j;
+          pixels[i * kWinogradOutput + j] =
+              py < height && px < width ? y.row(py * width + px).data() : nullptr;
+        }
+      }
+      conv.kernel.output(from.data(), conv.bias.data(), out, relu, pixels.data());
+    }
+  };
+  const auto rows = [&](int n) { return static_cast<Eigen::Index>(kWinogradPoints) * n; };
   if (chunks >= pool.size()) {
-    parallel_for(pool, chunks, [&](int first, int last) { run(first, last, nullptr); });
+    // Whole chunks per thread.
+    parallel_for(pool, chunks, [&](int first, int last) {
+      RowMatrix v(rows(chunk), in), m(rows(chunk), out);
+      for (int c = first; c < last; ++c) {
+        const int n = std::min(chunk, tiles - c * chunk);
+        transform_input(v, c * chunk, n, 0, n);
+        multiply(v, m, n, 0, kWinogradPoints);
+        transform_output(m, c * chunk, n, 0, n);
+      }
+    });
   } else {
-    run(0, chunks, &pool);
+    // Fewer chunks than threads (a 14 px image is one): the threads share each chunk, its tiles
+    // and its 16 GEMMs (whole GEMMs per thread: three hand-offs a chunk, not one per GEMM).
+    RowMatrix v(rows(chunk), in), m(rows(chunk), out);
+    for (int c = 0; c < chunks; ++c) {
+      const int t0 = c * chunk;
+      const int n = std::min(chunk, tiles - t0);
+      parallel_for(pool, n, [&](int a, int b) { transform_input(v, t0, n, a, b); });
+      parallel_for(pool, kWinogradPoints, [&](int a, int b) { multiply(v, m, n, a, b); });
+      parallel_for(pool, n, [&](int a, int b) { transform_output(m, t0, n, a, b); });
+    }
   }
   return y;
 }
