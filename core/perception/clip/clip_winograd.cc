@@ -9,9 +9,9 @@ namespace vlpg {
 namespace {
 
 constexpr int kTaps = 3;  // The filter side F(2x2, 3x3) is for.
-constexpr std::size_t kChunkBytes = std::size_t{768}
-                                    << 10;  // Half of a Zen 4/5 core's L2 and more.
-constexpr int kMinChunkTiles = 96;          // 8 AVX-512 row tiles.
+// A chunk's transformed inputs and products: three quarters of a Zen 4/5 core's 1 MB L2.
+constexpr std::size_t kChunkBytes = std::size_t{768} << 10;
+constexpr int kMinChunkTiles = 96;  // 8 AVX-512 row tiles.
 
 // The input patch of tile (ty, tx): pointers to its 4x4 pixels (row-major), or to 'zeros' where
 // the patch reaches into the padding.
@@ -68,7 +68,7 @@ WinogradConv winograd_conv(const RowMatrix& weight, Eigen::RowVectorXf bias, int
   conv.kernel = winograd_kernel(simd);
   for (int k = 0; k < kWinogradPoints; ++k) {
     conv.points[k] = PackedMatrix(u[k], simd);
-    u[k] = RowMatrix();  // Packed: one transformed copy at a time besides the packed ones.
+    u[k] = RowMatrix();  // The unpacked copies live only while this convolution loads.
   }
   conv.bias = std::move(bias);
   return conv;

@@ -21,20 +21,23 @@ template <typename V>
   std::memcpy(p, &v, sizeof(V));
 }
 
+// Column 'j' of a 4x4 tile of rows (row-major pointers), at value 'c' of each.
+template <typename V>
+[[gnu::always_inline]] inline void load_column(V (&x)[4], const float* const* rows, int j, int c) {
+  for (int i = 0; i < 4; ++i) load(x[i], rows[i * 4 + j] + c);
+}
+
 // V = B^T d B, B^T = [1 0 -1 0; 0 1 1 0; 0 -1 1 0; 0 1 0 -1], on channels [c, c + lanes of V).
 template <typename V>
 [[gnu::always_inline]] inline void input_channels(const float* const* d, int c, float* const* v) {
   V t[4][4];
   for (int j = 0; j < 4; ++j) {
-    V d0, d1, d2, d3;
-    load(d0, d[j] + c);
-    load(d1, d[4 + j] + c);
-    load(d2, d[8 + j] + c);
-    load(d3, d[12 + j] + c);
-    t[0][j] = d0 - d2;
-    t[1][j] = d1 + d2;
-    t[2][j] = d2 - d1;
-    t[3][j] = d1 - d3;
+    V x[4];
+    load_column(x, d, j, c);
+    t[0][j] = x[0] - x[2];
+    t[1][j] = x[1] + x[2];
+    t[2][j] = x[2] - x[1];
+    t[3][j] = x[1] - x[3];
   }
   for (int i = 0; i < 4; ++i) {
     const V v0 = t[i][0] - t[i][2];
@@ -66,13 +69,10 @@ template <typename V>
                                                    bool relu, float* const* y) {
   V s[2][4];
   for (int b = 0; b < 4; ++b) {
-    V m0, m1, m2, m3;
-    load(m0, m[b] + o);
-    load(m1, m[4 + b] + o);
-    load(m2, m[8 + b] + o);
-    load(m3, m[12 + b] + o);
-    s[0][b] = m0 + m1 + m2;
-    s[1][b] = m1 - m2 - m3;
+    V x[4];
+    load_column(x, m, b, o);
+    s[0][b] = x[0] + x[1] + x[2];
+    s[1][b] = x[1] - x[2] - x[3];
   }
   V beta;
   load(beta, bias + o);
