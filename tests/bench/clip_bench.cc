@@ -127,8 +127,9 @@ void BM_Conv(benchmark::State& state) {
 // (server/tools/clip_peer_bench/ort_profile.mjs): every convolution, pooling and projection of
 // the pass in its order, each with weights of its own (so they stream from memory as in a pass:
 // 150 MB, more than the L3), on one thread. Reports the median thread CPU ms per iteration of
-// each stage (stem, layer1..4, attnpool) and of each Bottleneck convolution kind over the
-// network (conv1 1x1, conv2 3x3, conv3 1x1 + shortcut, downsample 1x1, pool).
+// each stage (stem, layer1..4, attnpool), of each Bottleneck convolution kind over the network
+// (conv1 1x1, conv2 3x3, conv3 1x1 + shortcut, downsample 1x1, pool), of each kind per stage
+// ("layer2.conv2") and of the stem's three convolutions ("stem.conv1").
 class ResNetStages {
  public:
   explicit ResNetStages(SimdLevel level) : level_(level) {
