@@ -39,6 +39,7 @@ struct EpisodeRecord {
   double sim_time_s = 0.0;     // Simulated seconds from the query to the end.
   double wall_time_s = 0.0;    // Real seconds the episode took to simulate.
   int replans = 0;             // Local-search viewpoints planned (paper Sec. IV-B).
+  double local_search_s = 0.0;  // Simulated seconds in local search (Sec. IV-B), replans included.
   int clusters_tried = 0;      // VLPG clusters visited (> 1 only with the next-cluster fallback).
 
   Pose2 start;                    // True start pose.

@@ -30,6 +30,7 @@ struct EpisodeRunner::Outcome {
   double sim_time_s = 0.0;
   Pose2 final_pose;  // True.
   std::optional<ProbabilityMapSnapshot> probability_map;
+  double local_search_s = 0.0;
 };
 
 namespace {
@@ -45,14 +46,16 @@ std::uint64_t scenario_seed(const EpisodeSpec& spec) {
   return h;
 }
 
-// Steps the robot under 'controller' until the mission ends, recording the true trajectory.
+// Steps the robot under 'controller' until the mission ends, recording the true trajectory;
+// 'observer' (may be empty) sees every cycle.
 void drive(MissionController& controller, SimulatedRobot& robot, std::vector<Pose2>& trajectory,
-           double& path_length_m) {
+           double& path_length_m, const EpisodeRunner::CycleObserver& observer = {}) {
   while (controller.tick()) {
     const Pose2 before = robot.true_pose();
     robot.step();
     path_length_m += distance(before, robot.true_pose());
     trajectory.push_back(robot.true_pose());
+    if (observer) observer(robot, controller);
   }
 }
 
@@ -98,6 +101,12 @@ SimulatedRobotOptions EpisodeRunner::robot_options(const Scenario& scenario,
 
 EpisodeRecord EpisodeRunner::run(const EpisodeSpec& spec) const {
   const WallClock::time_point wall_start = WallClock::now();
+  EpisodeRecord e = run(spec, scenario_for(spec), {});
+  e.wall_time_s = std::chrono::duration<double>(WallClock::now() - wall_start).count();
+  return e;
+}
+
+Scenario EpisodeRunner::scenario_for(const EpisodeSpec& spec) const {
   // The nominal initial viewpoint decides where the occluder goes and which instance moves.
   ViewpointQuery query(world_.map, options_.mission.query);
   const std::vector<float> prompt = encoder_.encode_text(object_prompt(spec.object));
@@ -109,12 +118,16 @@ EpisodeRecord EpisodeRunner::run(const EpisodeSpec& spec) const {
       score_end_pose(world_, camera, viewpoint, spec.object, options_.ground_truth);
   if (!seen.instance) throw ScenarioError("the world holds no \"" + spec.object + "\"");
 
-  const std::uint64_t seed = scenario_seed(spec);
-  const Scenario scenario =
-      make_scenario(world_, spec.perturbation, static_cast<std::size_t>(*seen.instance), viewpoint,
-                    nominal_start_, seed, options_.scenario, options_.robot.limits.radius_m);
+  return make_scenario(world_, spec.perturbation, static_cast<std::size_t>(*seen.instance),
+                       viewpoint, nominal_start_, scenario_seed(spec), options_.scenario,
+                       options_.robot.limits.radius_m);
+}
+
+EpisodeRecord EpisodeRunner::run(const EpisodeSpec& spec, const Scenario& scenario,
+                                 const CycleObserver& observer) const {
+  const WallClock::time_point wall_start = WallClock::now();
   const Outcome out = spec.method == EvalMethod::kFrontier ? run_frontier(spec, scenario)
-                                                           : run_mission(spec, scenario);
+                                                           : run_mission(spec, scenario, observer);
 
   EpisodeRecord e;
   e.world = world_name_;
@@ -143,6 +156,7 @@ EpisodeRecord EpisodeRunner::run(const EpisodeSpec& spec) const {
   e.path_length_m = out.path_length_m;
   e.sim_time_s = out.sim_time_s;
   e.replans = out.mission.replans;
+  e.local_search_s = out.local_search_s;
   e.clusters_tried = out.mission.clusters_tried;
   e.start = scenario.start;
   e.final_pose = out.final_pose;
@@ -160,18 +174,25 @@ EpisodeRecord EpisodeRunner::run(const EpisodeSpec& spec) const {
 }
 
 EpisodeRunner::Outcome EpisodeRunner::run_mission(const EpisodeSpec& spec,
-                                                  const Scenario& scenario) const {
+                                                  const Scenario& scenario,
+                                                  const CycleObserver& observer) const {
   SimulatedRobot robot(scenario.world, scenario.start, robot_options(scenario, scenario_seed(spec)),
                        frame_detector_);
   Outcome out;
-  const auto keep_map = [&out](const MissionEvent& event) {
+  MissionPhase phase = MissionPhase::kQuery;
+  double phase_start_s = 0.0;
+  const auto keep_map = [&](const MissionEvent& event) {
     if (event.probability_map) out.probability_map = event.probability_map;
+    if (event.phase == phase) return;
+    if (phase == MissionPhase::kLocalSearch) out.local_search_s += event.stamp_s - phase_start_s;
+    phase = event.phase;
+    phase_start_s = event.stamp_s;
   };
   MissionController controller({&graph_, &world_.map, &encoder_}, robot, spec.object,
                                mission_options_for(spec.method, options_.mission), keep_map);
   out.trajectory.push_back(robot.true_pose());
   controller.start();
-  drive(controller, robot, out.trajectory, out.path_length_m);
+  drive(controller, robot, out.trajectory, out.path_length_m, observer);
   out.mission = controller.result();
   out.sim_time_s = robot.now_s();
   out.final_pose = robot.true_pose();

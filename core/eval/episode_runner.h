@@ -2,6 +2,7 @@
 #define VLPG_CORE_EVAL_EPISODE_RUNNER_H_
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 
@@ -11,6 +12,7 @@
 #include "core/eval/scenario.h"
 #include "core/graph/pose_graph.h"
 #include "core/nav/exploration_options.h"
+#include "core/nav/mission_controller.h"
 #include "core/nav/mission_options.h"
 #include "core/perception/detector.h"
 #include "core/perception/encoder.h"
@@ -55,12 +57,26 @@ class EpisodeRunner {
                 const EpisodeRunnerOptions& options,
                 std::shared_ptr<const Detector> frame_detector = nullptr);
 
+  // Called after every control cycle of a VLPG method's mission with its robot and controller
+  // (e.g. to offer the robot's views to a graph, as a service does).
+  using CycleObserver =
+      std::function<void(const SimulatedRobot& robot, const MissionController& controller)>;
+
   // Throws ScenarioError when the perturbation cannot be applied for this object and seed.
   EpisodeRecord run(const EpisodeSpec& spec) const;
+  // The world 'spec' meets (the same for every method and every graph of one object,
+  // perturbation and seed: run() draws it with this graph's initial viewpoint). Throws
+  // ScenarioError as run() does.
+  Scenario scenario_for(const EpisodeSpec& spec) const;
+  // As run() in 'scenario' (from scenario_for(), maybe of a runner over another graph), with
+  // 'observer' (may be empty) watching a VLPG method's mission.
+  EpisodeRecord run(const EpisodeSpec& spec, const Scenario& scenario,
+                    const CycleObserver& observer) const;
 
  private:
   struct Outcome;
-  Outcome run_mission(const EpisodeSpec& spec, const Scenario& scenario) const;
+  Outcome run_mission(const EpisodeSpec& spec, const Scenario& scenario,
+                      const CycleObserver& observer) const;
   Outcome run_frontier(const EpisodeSpec& spec, const Scenario& scenario) const;
   SimulatedRobotOptions robot_options(const Scenario& scenario, std::uint64_t seed) const;
 

@@ -26,6 +26,7 @@
 #include "server/cli/eval_suite.h"
 #include "server/cli/explore_command.h"
 #include "server/cli/shell_quote.h"
+#include "server/cli/upkeep_pairs_command.h"
 #include "server/world/world_json.h"
 
 namespace vlpg::server {
@@ -85,9 +86,6 @@ std::vector<std::string> evaluable_objects(const EvalCommandOptions& o, const Wo
   return objects;
 }
 
-namespace {
-
-// The VLPG of the world in 'db', explored first when the file holds none.
 PoseGraph load_or_explore(const EvalCommandOptions& o, const Perception& perception,
                           std::ostream& progress) {
   const Encoder& encoder = *perception.encoder;
@@ -119,6 +117,8 @@ PoseGraph load_or_explore(const EvalCommandOptions& o, const Perception& percept
   return open();
 }
 
+namespace {
+
 std::string format_duration(double seconds) {
   char buffer[32];
   std::snprintf(buffer, sizeof(buffer), "%d:%02d", static_cast<int>(seconds) / 60,
@@ -130,6 +130,7 @@ std::string format_duration(double seconds) {
 
 std::string eval_usage() {
   return R"(vlpg-nav eval: the paper's evaluation (Sec. V) with the simulated robot.
+  (vlpg-nav eval upkeep --help: mission pairs with graph upkeep off and on)
   --world DIR            world folder (default: the shipped two_bedroom_house)
   --out DIR              report folder: episodes.jsonl, report.md, figures/ (default eval-out)
   --db FILE              the VLPG; explored first when empty (default <out>/graph.sqlite)
@@ -302,6 +303,7 @@ std::vector<EpisodeRecord> run_eval(const EvalCommandOptions& o, std::ostream& p
 }
 
 int run_eval_cli(std::span<const std::string> args, std::ostream& out, std::ostream& err) {
+  if (!args.empty() && args[0] == "upkeep") return run_upkeep_pairs_cli(args.subspan(1), out, err);
   if (!args.empty() && (args[0] == "--help" || args[0] == "-h")) {
     out << eval_usage();
     return 0;

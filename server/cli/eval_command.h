@@ -13,6 +13,7 @@
 #include "core/eval/episode_runner.h"
 #include "core/eval/eval_method.h"
 #include "core/eval/scenario.h"
+#include "core/graph/pose_graph.h"
 #include "core/sim/world.h"
 #include "server/cli/perception_options.h"
 #include "server/service/install_paths.h"
@@ -59,6 +60,12 @@ std::string eval_usage();
 std::vector<std::string> evaluable_objects(const EvalCommandOptions& options, const World& world,
                                            const Pose2& start,
                                            std::vector<std::string>& unfindable);
+
+// The VLPG of 'options.world' in 'options.db' under 'perception''s encoder, explored first
+// (progress on 'progress') when the file holds none. Throws std::runtime_error for a file that
+// holds the nodes of an exploration that did not finish.
+PoseGraph load_or_explore(const EvalCommandOptions& options, const Perception& perception,
+                          std::ostream& progress);
 
 // Runs every (method, object, perturbation, seed) episode on 'options.jobs' threads, showing
 // progress on 'progress', and writes the report. Returns the records in a fixed order.

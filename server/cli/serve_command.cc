@@ -253,7 +253,8 @@ int serve(const ServeOptions& options, http::JsonLog& log) {
   const bool first_start = options.explore_on_empty && graph->size() == 0;
   const MissionServiceOptions mission = mission_options(options, *graph, first_start);
   // Every robot's frames, with every encoder, grow the graph while it works: embedded on the
-  // sink's own thread (never in a control cycle), stale views of a changed place retired.
+  // sink's own thread (never in a control cycle); a mission's views retire the stored views
+  // that showed its object where it no longer is.
   const auto views =
       std::make_shared<AsyncViewSink>(*graph, graph->frame_embedding(kViewEncoderSeed), log);
   register_view_sink_metrics(metrics, views);

@@ -36,7 +36,7 @@ AsyncViewSink::~AsyncViewSink() {
   thread_.join();
 }
 
-void AsyncViewSink::offer(const CameraFrame& frame) {
+void AsyncViewSink::offer(const CameraFrame& frame, const std::optional<MissionSight>& mission) {
   {
     const std::lock_guard lock(mutex_);
     ++stats_.offered;
@@ -44,7 +44,7 @@ void AsyncViewSink::offer(const CameraFrame& frame) {
       queue_.pop_front();  // The oldest waiting frame: the newest is worth more.
       ++stats_.dropped;
     }
-    queue_.push_back({frame, chain_});
+    queue_.push_back({frame, mission, chain_});
   }
   wake_.notify_one();
 }
@@ -104,7 +104,7 @@ void AsyncViewSink::keep(const Pending& pending) {
   bool inserted = false;
   try {
     const InsertResult result =
-        graph_.insert_view({f.stamp_s, f.camera_pose, *embedding}, previous_).insert;
+        graph_.insert_view({f.stamp_s, f.camera_pose, *embedding}, previous_, pending.mission).insert;
     if (result.inserted()) {
       previous_ = result.id;
       inserted = true;

@@ -29,8 +29,8 @@ struct AsyncViewSinkOptions {
 // The ViewSink whose encoder runs on a worker thread: offer() queues the frame and returns at
 // once, the worker embeds it ('embedding': the image tower for CLIP, the privileged view for the
 // simulator) and offers the view to the graph through GraphService::insert_view (eq. 2's
-// novelty rule, stale views of the place retired), linking each kept view to the robot's
-// previous one by an odometry edge. Thread-safe.
+// novelty rule; during a mission, the nodes the view shows to be stale for its object retired),
+// linking each kept view to the robot's previous one by an odometry edge. Thread-safe.
 class AsyncViewSink final : public ViewSink {
  public:
   // 'graph' and 'log' must outlive this. Throws std::invalid_argument for bad 'options' or an
@@ -40,7 +40,7 @@ class AsyncViewSink final : public ViewSink {
   // Finishes the frame in the encoder; frames still waiting are dropped (and counted).
   ~AsyncViewSink() override;
 
-  void offer(const CameraFrame& frame) override;
+  void offer(const CameraFrame& frame, const std::optional<MissionSight>& mission) override;
   void flush() override;
   void break_chain() override;
   ViewSinkStats stats() const override;
@@ -48,6 +48,7 @@ class AsyncViewSink final : public ViewSink {
  private:
   struct Pending {
     CameraFrame frame;
+    std::optional<MissionSight> mission;
     std::uint64_t chain = 0;  // The chain it was offered in (break_chain() starts a new one).
   };
   void run();

@@ -47,7 +47,7 @@ ExplorationRun::ExplorationRun(std::int64_t id, const ExplorationBounds& bounds,
   ExplorationCallbacks callbacks;
   if (context_.views != nullptr) {
     callbacks.on_frame = [views = context_.views](const CameraFrame& frame) {
-      views->offer(frame);
+      views->offer(frame, std::nullopt);  // No object: views are only added.
     };
   }
   // No FrameEmbedding: the ViewSink embeds with the graph's encoder.

@@ -106,6 +106,7 @@ std::unique_ptr<GraphService> GraphService::open(const ServeOptions& options,
   graph_options.dim = s->encoder_->dim();
   graph_options.novelty_eps = options.novelty_eps;
   s->stale_views_.enabled = options.retire_stale_views;
+  s->stale_views_.validate();
   s->graph_.emplace(s->store().load_graph(s->graph_id_, graph_options));
   for (const Node& n : s->graph_->nodes()) s->next_id_ = std::max(s->next_id_, n.id + 1);
   s->revision_ = static_cast<std::uint64_t>(s->store().revision(s->graph_id_));
@@ -236,17 +237,32 @@ void GraphService::link_odometry(std::optional<NodeId> from_id, NodeId to, const
   graph_->add_edge(edge);
 }
 
-GraphService::ViewResult GraphService::insert_view(const NodeInput& input,
-                                                   std::optional<NodeId> odometry_from) {
+ViewReview GraphService::insert_view(const NodeInput& input, std::optional<NodeId> odometry_from,
+                                     const std::optional<MissionSight>& mission) {
+  std::vector<float> object_prompt;  // Encoded before the lock: CLIP's text tower is not free.
+  if (mission && stale_views_.enabled) {
+    object_prompt = encoder_->encode_text(vlpg::object_prompt(mission->object));
+  }
   const std::lock_guard write(store_mutex_);
-  ViewResult view;
+  ViewReview view;
   {
     const std::shared_lock lock(graph_mutex_);
-    view.insert = graph_->test_novelty(input);  // Validates; throws GraphError.
-    view.retired = stale_views(*graph_, input, stale_views_);
+    StaleViews* rule = nullptr;
+    if (!object_prompt.empty()) {
+      // One mission's views build up what it saw without its object; a new mission (or map)
+      // starts over.
+      if (!upkeep_ || upkeep_->mission_id != mission->mission_id || upkeep_->map != map_) {
+        upkeep_.reset();
+        upkeep_.emplace(mission->mission_id, map_, query_options_.fov, stale_views_);
+      }
+      rule = &upkeep_->rule;
+    }
+    const MissionView seen{{encoder_id_, object_prompt, other_prompt_},
+                           query_options_.logit_scale,
+                           mission && mission->object_detected};
+    view = review_view(*graph_, input, rule, rule != nullptr ? &seen : nullptr);
   }
-  if (!view.insert.inserted() && view.retired.empty()) return view;
-  if (!view.insert.inserted()) view.insert.decision = InsertDecision::kInsertedNovelView;
+  if (!view.insert.inserted()) return view;
   const NodeId id = allocate_node_id();
   const Node node{id, input.stamp_s, input.pose};
   store().insert_replacing(graph_id_, node, input.embedding, view.retired);

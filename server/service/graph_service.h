@@ -30,6 +30,7 @@
 #include "server/http/json_log.h"
 #include "server/http/stream_hub.h"
 #include "server/service/serve_options.h"
+#include "server/service/view_sink.h"
 
 namespace vlpg::server {
 
@@ -97,16 +98,14 @@ class GraphService {
   // the write fails (nothing changes, or the node without its edge when only that fails).
   InsertResult insert_node(const NodeInput& input,
                            std::optional<NodeId> odometry_from = std::nullopt);
-  // A robot's view during an activity (ViewSink): as insert_node(), and graph upkeep first: the
-  // live nodes 'input' shows to be stale (stale_views(): same place, scene changed) are retired,
-  // marked replaced by the view, which is then kept even when eq. 2 calls it redundant (the
-  // nodes it resembled may be the stale ones). Same errors as insert_node(); nothing changes
+  // A robot's view during an activity (ViewSink): as insert_node(), and graph upkeep first:
+  // during a mission ('mission': its object, and whether its detector saw it in this view) the
+  // live nodes the view shows to be stale for that object (stale_views()) are retired, marked
+  // replaced by the view, which is then kept even when eq. 2 calls it redundant. Without a
+  // mission (exploration) views are only added. Same errors as insert_node(); nothing changes
   // when the write fails.
-  struct ViewResult {
-    InsertResult insert;
-    std::vector<NodeId> retired;  // Ascending.
-  };
-  ViewResult insert_view(const NodeInput& input, std::optional<NodeId> odometry_from);
+  ViewReview insert_view(const NodeInput& input, std::optional<NodeId> odometry_from,
+                         const std::optional<MissionSight>& mission = std::nullopt);
   const StaleViewOptions& stale_view_options() const { return stale_views_; }
 
   // All-or-nothing pose update. Throws GraphError kUnknownNode / kNonFinitePose /
@@ -162,6 +161,16 @@ class GraphService {
   std::vector<float> other_prompt_;  // "A photo of something else".
   ViewpointQueryOptions query_options_;
   StaleViewOptions stale_views_;
+  // The stale-view rule of the mission whose views come in (under store_mutex_).
+  struct MissionUpkeep {
+    MissionUpkeep(std::int64_t id, std::shared_ptr<const OccupancyGrid> grid, const FovOptions& fov,
+                  const StaleViewOptions& options)
+        : mission_id(id), map(std::move(grid)), rule(*map, fov, options) {}
+    std::int64_t mission_id;
+    std::shared_ptr<const OccupancyGrid> map;  // Keeps the rule's map alive.
+    StaleViews rule;
+  };
+  std::optional<MissionUpkeep> upkeep_;
   std::string site_name_;
   SiteId site_;
   GraphId graph_id_;

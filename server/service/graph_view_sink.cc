@@ -9,7 +9,8 @@ namespace vlpg::server {
 GraphViewSink::GraphViewSink(GraphService& graph, FrameEmbedding embed, http::JsonLog& log)
     : graph_(graph), embed_(std::move(embed)), log_(log) {}
 
-void GraphViewSink::offer(const CameraFrame& frame) {
+void GraphViewSink::offer(const CameraFrame& frame,
+                          const std::optional<MissionSight>& /*mission*/) {
   const std::lock_guard<std::mutex> lock(mutex_);
   ++stats_.offered;
   if (last_frame_ && *last_frame_ == frame.sequence) return;

@@ -22,7 +22,8 @@ class GraphViewSink final : public ViewSink {
  public:
   GraphViewSink(GraphService& graph, FrameEmbedding embed, http::JsonLog& log);
 
-  void offer(const CameraFrame& frame) override;
+  // Adds views only (insert_node): graph upkeep is AsyncViewSink's; 'mission' is not read.
+  void offer(const CameraFrame& frame, const std::optional<MissionSight>& mission) override;
   void flush() override {}  // Every offer() has finished when it returns.
   void break_chain() override;
   ViewSinkStats stats() const override;

@@ -392,7 +392,10 @@ void MissionService::offer_view() {
     hooks_.views->break_chain();
   }
   const std::optional<CameraFrame> frame = driver_->robot().latest_frame();
-  if (frame) hooks_.views->offer(*frame);
+  if (!frame) return;
+  const MissionController& controller = active_->controller();
+  hooks_.views->offer(*frame, MissionSight{active_->id(), controller.object_phrase(),
+                                           controller.last_detection().has_value()});
 }
 
 void MissionService::publish_pose() {

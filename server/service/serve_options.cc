@@ -200,7 +200,7 @@ std::vector<Setting> settings() {
       real("explore_sim_rate", &O::explore_sim_rate,
            "the same while the in-process simulated robot explores"),
       boolean("retire_stale_views", &O::retire_stale_views,
-              "retire stored views of a place that a fresh view shows changed"),
+              "a mission's view without its object retires the stored views that showed it there"),
       integer("mission_queue_limit", &O::mission_queue_limit,
               "missions that may wait behind the running one; more get 409"),
       boolean("next_cluster_fallback", &O::next_cluster_fallback,

@@ -57,10 +57,9 @@ struct ServeOptions {
   double explore_max_sim_time_s = 1800.0;    // Robot-time cap of that exploration, s, > 0.
   double sim_rate = 1.0;           // Simulated robot seconds per wall second, > 0 (1: real time).
   double explore_sim_rate = 20.0;  // The same while the in-process robot explores, > 0.
-  // Graph upkeep: a fresh view of a place whose stored views no longer match retires them
-  // (StaleViewOptions). Off by default: with the simulated encoder's noise it also retired views
-  // of an unchanged house (72 of 196 in a 60 s exploration).
-  bool retire_stale_views = false;
+  // Graph upkeep: a mission's view in which its object is absent retires the stored views that
+  // showed the object there (StaleViewOptions, docs/robot_link.md); off: views are only added.
+  bool retire_stale_views = true;
   int mission_queue_limit = 4;        // Missions that may wait behind the running one, >= 0.
   bool next_cluster_fallback = true;  // Missions try the next-ranked cluster (ours), or not.
   // Missions for an object the graph does not know search for it where the graph has no views

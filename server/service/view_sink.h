@@ -2,6 +2,8 @@
 #define VLPG_SERVER_SERVICE_VIEW_SINK_H_
 
 #include <cstdint>
+#include <optional>
+#include <string>
 
 #include "core/perception/camera_frame.h"
 
@@ -16,6 +18,15 @@ struct ViewSinkStats {
   std::uint64_t failed = 0;    // Frames the encoder could not read (no pixels, bad size).
 };
 
+// What a mission knows of a frame it offers: which mission, the object it looks for and whether
+// its detector saw that object there (a detection of confirmed strength, not yet lost). Graph
+// upkeep reads it.
+struct MissionSight {
+  std::int64_t mission_id = 0;
+  std::string object;
+  bool object_detected = false;
+};
+
 // Where the robot's activities (missions, explorations) hand the camera frames they see at the
 // node period: the owner embeds each with the graph's encoder, offers the view to the VLPG under
 // its novelty rule (paper eq. 2) and links consecutive views of the robot by odometry edges.
@@ -27,7 +38,9 @@ class ViewSink {
   ViewSink(const ViewSink&) = delete;
   ViewSink& operator=(const ViewSink&) = delete;
 
-  virtual void offer(const CameraFrame& frame) = 0;
+  // 'mission' when a mission offers the frame (its views may retire stale nodes), nullopt for an
+  // exploration's.
+  virtual void offer(const CameraFrame& frame, const std::optional<MissionSight>& mission) = 0;
   // Returns once every frame offered before the call has been embedded and offered (or
   // dropped): an exploration's end reports the nodes it added.
   virtual void flush() = 0;
