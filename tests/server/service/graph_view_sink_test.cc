@@ -42,16 +42,16 @@ class GraphViewSinkTest : public ::testing::Test {
 
 TEST_F(GraphViewSinkTest, KeepsNovelViewsChainedByOdometryEdges) {
   GraphViewSink sink(*graph_, graph_->frame_embedding(7), log_);
-  sink.offer(*robot_->latest_frame());
+  sink.offer(*robot_->latest_frame(), std::nullopt);
   ASSERT_EQ(graph_->size(), 1u) << "the first view of an empty graph is novel";
-  sink.offer(*robot_->latest_frame());  // The same frame again: not embedded twice.
+  sink.offer(*robot_->latest_frame(), std::nullopt);  // The same frame again: not embedded twice.
   ViewSinkStats s = sink.stats();
   EXPECT_EQ(s.offered, 2u);
   EXPECT_EQ(s.embedded, 1u);
   EXPECT_EQ(s.inserted, 1u);
   for (int i = 0; i < 12; ++i) {
     turn(5);  // Half a radian a time: the views change.
-    sink.offer(*robot_->latest_frame());
+    sink.offer(*robot_->latest_frame(), std::nullopt);
   }
   s = sink.stats();
   EXPECT_EQ(s.embedded, 13u);
@@ -62,10 +62,10 @@ TEST_F(GraphViewSinkTest, KeepsNovelViewsChainedByOdometryEdges) {
 
 TEST_F(GraphViewSinkTest, BreakChainStartsANewChain) {
   GraphViewSink sink(*graph_, graph_->frame_embedding(7), log_);
-  sink.offer(*robot_->latest_frame());
+  sink.offer(*robot_->latest_frame(), std::nullopt);
   sink.break_chain();
   turn(30);
-  sink.offer(*robot_->latest_frame());
+  sink.offer(*robot_->latest_frame(), std::nullopt);
   ASSERT_EQ(sink.stats().inserted, 2u);
   EXPECT_EQ(graph_->summary().edges, 0u);
 }
@@ -75,7 +75,7 @@ TEST_F(GraphViewSinkTest, AFrameTheEncoderCannotReadIsCountedAsFailed) {
   CameraFrame pixels_only = *robot_->latest_frame();
   pixels_only.privileged = nullptr;  // The simulated encoder reads the privileged view only.
   pixels_only.bgr = cv::Mat(48, 64, CV_8UC3, cv::Scalar(90, 90, 90));
-  sink.offer(pixels_only);
+  sink.offer(pixels_only, std::nullopt);
   const ViewSinkStats s = sink.stats();
   EXPECT_EQ(s.offered, 1u);
   EXPECT_EQ(s.failed, 1u);
