@@ -39,8 +39,10 @@ struct EpisodeRecord {
   double sim_time_s = 0.0;     // Simulated seconds from the query to the end.
   double wall_time_s = 0.0;    // Real seconds the episode took to simulate.
   int replans = 0;             // Local-search viewpoints planned (paper Sec. IV-B).
-  double local_search_s = 0.0;  // Simulated seconds in local search (Sec. IV-B), replans included.
-  int clusters_tried = 0;      // VLPG clusters visited (> 1 only with the next-cluster fallback).
+  // Simulated seconds from the first local search (Sec. IV-B) to the end: the time the initial
+  // viewpoint did not save; 0 when the mission needed none.
+  double local_search_s = 0.0;
+  int clusters_tried = 0;  // VLPG clusters visited (> 1 only with the next-cluster fallback).
 
   Pose2 start;                    // True start pose.
   Pose2 final_pose;               // True end pose.

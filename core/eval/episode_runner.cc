@@ -173,20 +173,16 @@ EpisodeRecord EpisodeRunner::run(const EpisodeSpec& spec, const Scenario& scenar
   return e;
 }
 
-EpisodeRunner::Outcome EpisodeRunner::run_mission(const EpisodeSpec& spec,
-                                                  const Scenario& scenario,
+EpisodeRunner::Outcome EpisodeRunner::run_mission(const EpisodeSpec& spec, const Scenario& scenario,
                                                   const CycleObserver& observer) const {
   SimulatedRobot robot(scenario.world, scenario.start, robot_options(scenario, scenario_seed(spec)),
                        frame_detector_);
   Outcome out;
-  MissionPhase phase = MissionPhase::kQuery;
-  double phase_start_s = 0.0;
+  std::optional<double> first_search_s;  // Planning a local search is one cycle; then it drives.
   const auto keep_map = [&](const MissionEvent& event) {
     if (event.probability_map) out.probability_map = event.probability_map;
-    if (event.phase == phase) return;
-    if (phase == MissionPhase::kLocalSearch) out.local_search_s += event.stamp_s - phase_start_s;
-    phase = event.phase;
-    phase_start_s = event.stamp_s;
+    if (event.phase == MissionPhase::kLocalSearch && !first_search_s)
+      first_search_s = event.stamp_s;
   };
   MissionController controller({&graph_, &world_.map, &encoder_}, robot, spec.object,
                                mission_options_for(spec.method, options_.mission), keep_map);
@@ -196,6 +192,7 @@ EpisodeRunner::Outcome EpisodeRunner::run_mission(const EpisodeSpec& spec,
   out.mission = controller.result();
   out.sim_time_s = robot.now_s();
   out.final_pose = robot.true_pose();
+  if (first_search_s) out.local_search_s = out.sim_time_s - *first_search_s;
   return out;
 }
 

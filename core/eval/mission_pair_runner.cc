@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <optional>
-#include <unordered_set>
 #include <stdexcept>
+#include <unordered_set>
 #include <utility>
 #include <vector>
 
@@ -118,8 +118,7 @@ MissionPairRecord MissionPairRunner::run_arm(const EpisodeSpec& spec, const Scen
   MissionPairRecord r;
   r.upkeep = upkeep;
   r.first = first_runner_.run(
-      spec, scenario,
-      [&views](const SimulatedRobot& robot, const MissionController& controller) {
+      spec, scenario, [&views](const SimulatedRobot& robot, const MissionController& controller) {
         views.on_cycle(robot, controller);
       });
   const EpisodeRunner second(world_, world_name_, graph, encoder_, nominal_start_, episodes_,
@@ -138,8 +137,8 @@ MissionPairRecord MissionPairRunner::run_arm(const EpisodeSpec& spec, const Scen
   const double logit_scale = episodes_.mission.query.logit_scale;
   for (const Node& n : graph_.nodes()) {
     const bool was_retired = retired.contains(n.id);
-    const bool showed = object_probability(graph_, n.id, text, logit_scale) >=
-                        options_.upkeep.shown_probability;
+    const bool showed =
+        object_probability(graph_, n.id, text, logit_scale) >= options_.upkeep.shown_probability;
     if (!was_retired && !showed) continue;
     const bool showing = shows(scenario.world, now, n.pose);
     if (was_retired && showing) ++r.retired_showing;

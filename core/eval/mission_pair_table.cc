@@ -121,9 +121,10 @@ std::string mission_pair_tables(const std::vector<MissionPairRecord>& pairs) {
     const auto diff = [&](const Value& value) {
       return paired_difference(pairs, perturbation, value);
     };
-    t << "| " << perturbation << " | " << cell(diff([](const auto& p) { return p.second.sim_time_s; }), 1)
-      << " | " << cell(diff([](const auto& p) { return static_cast<double>(p.second.replans); }), 1)
-      << " | " << cell(diff([](const auto& p) { return p.second.local_search_s; }), 1) << " | "
+    t << "| " << perturbation << " | "
+      << cell(diff([](const auto& p) { return p.second.sim_time_s; }), 1) << " | "
+      << cell(diff([](const auto& p) { return static_cast<double>(p.second.replans); }), 1) << " | "
+      << cell(diff([](const auto& p) { return p.second.local_search_s; }), 1) << " | "
       << cell(diff([](const auto& p) { return p.second.path_length_m; }), 1) << " | "
       << cell(diff([](const auto& p) { return p.second.sae_term; }), 2) << " |\n";
   }

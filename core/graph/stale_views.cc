@@ -77,7 +77,8 @@ double StaleViews::sight_coverage(const Pose2& camera) {
   sight_.rasterize(camera, scratch_);
   std::size_t covered = 0;
   for (const std::int32_t c : scratch_) covered += seen_without_[static_cast<std::size_t>(c)];
-  return scratch_.empty() ? 0.0 : static_cast<double>(covered) / static_cast<double>(scratch_.size());
+  return scratch_.empty() ? 0.0
+                          : static_cast<double>(covered) / static_cast<double>(scratch_.size());
 }
 
 std::vector<NodeId> StaleViews::review(const PoseGraph& graph, const NodeInput& fresh,

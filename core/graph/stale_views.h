@@ -24,8 +24,8 @@ namespace vlpg {
 // so a mission that stands where the node stood and looks around retires it, one passing by does
 // not. Only a mission knows the object: views without one (exploration) retire nothing.
 struct StaleViewOptions {
-  bool enabled = true;              // Off: views are only ever added (the paper's graph).
-  double shown_probability = 0.5;   // Eq. 3, in (0, 1]: the query's candidate cut.
+  bool enabled = true;               // Off: views are only ever added (the paper's graph).
+  double shown_probability = 0.5;    // Eq. 3, in (0, 1]: the query's candidate cut.
   double absent_probability = 1e-4;  // Eq. 3, in [0, shown_probability).
   // A view without the object speaks for the middle of its camera's FOV, this wide, rad, in
   // (0, pi), and this near, m, > 0: there the object would fill enough of the image to show.
@@ -68,8 +68,8 @@ class StaleViews {
   double sight_coverage(const Pose2& camera);
 
   StaleViewOptions options_;
-  FovRasterizer absent_;  // The cone a view without the object speaks for.
-  FovRasterizer sight_;   // A node's sight.
+  FovRasterizer absent_;                    // The cone a view without the object speaks for.
+  FovRasterizer sight_;                     // A node's sight.
   std::vector<std::uint8_t> seen_without_;  // Per map cell: seen without the object.
   std::vector<std::int32_t> scratch_;
 };

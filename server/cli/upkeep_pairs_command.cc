@@ -30,7 +30,8 @@ std::string upkeep_usage() {
          "  For every object and seed: mission 1 in the perturbed world, its views offered to\n"
          "  the graph as serve offers them; mission 2 for the same object from the same start.\n"
          "  Takes the eval flags; defaults differ: --perturbations nominal,displaced (nominal:\n"
-         "  an unchanged house, every retirement a false one), --methods vlpg_nav_search (serve's;\n"
+         "  an unchanged house, every retirement a false one), --methods vlpg_nav_search "
+         "(serve's;\n"
          "  one method). Prints a Markdown table and writes it to <out>/upkeep.md.\n\n" +
          eval_usage();
 }
@@ -53,7 +54,8 @@ UpkeepPairsOptions parse_upkeep_pairs_options(std::span<const std::string> args)
   }
   if (!has_flag(args, "--methods")) o.eval.methods = {EvalMethod::kVlpgNavSearch};
   if (o.eval.methods.size() != 1 || o.eval.methods[0] == EvalMethod::kFrontier) {
-    throw UsageError("eval upkeep --methods: one VLPG method (the frontier baseline reads no graph)");
+    throw UsageError(
+        "eval upkeep --methods: one VLPG method (the frontier baseline reads no graph)");
   }
   if (!o.eval.suite.empty()) throw UsageError("eval upkeep --suite: one world at a time");
   return o;
@@ -74,7 +76,8 @@ std::vector<MissionPairRecord> run_upkeep_pairs(const UpkeepPairsOptions& o, std
   for (const std::string& object : evaluable_objects(o.eval, world, start, unfindable)) {
     for (const Perturbation p : o.eval.perturbations) {
       for (int k = 0; k < o.eval.episodes; ++k) {
-        specs.push_back({o.eval.methods[0], object, p, o.eval.seed + static_cast<std::uint64_t>(k)});
+        specs.push_back(
+            {o.eval.methods[0], object, p, o.eval.seed + static_cast<std::uint64_t>(k)});
       }
     }
   }
@@ -97,11 +100,13 @@ std::vector<MissionPairRecord> run_upkeep_pairs(const UpkeepPairsOptions& o, std
       done[i] = std::move(pair);
       progress << "\reval upkeep: " << ++finished << "/" << specs.size() << " pairs   "
                << std::flush;
-      if (!skipped.empty()) progress << "\neval upkeep: skipped " << specs[i].object << ": " << skipped << "\n";
+      if (!skipped.empty())
+        progress << "\neval upkeep: skipped " << specs[i].object << ": " << skipped << "\n";
     }
   };
-  const int jobs = o.eval.jobs > 0 ? o.eval.jobs
-                                   : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const int jobs = o.eval.jobs > 0
+                       ? o.eval.jobs
+                       : std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
   std::vector<std::thread> threads;
   for (int j = 0; j < jobs; ++j) threads.emplace_back(work);
   for (std::thread& t : threads) t.join();
@@ -122,8 +127,7 @@ std::vector<MissionPairRecord> run_upkeep_pairs(const UpkeepPairsOptions& o, std
   return records;
 }
 
-int run_upkeep_pairs_cli(std::span<const std::string> args, std::ostream& out,
-                         std::ostream& err) {
+int run_upkeep_pairs_cli(std::span<const std::string> args, std::ostream& out, std::ostream& err) {
   if (!args.empty() && (args[0] == "--help" || args[0] == "-h")) {
     out << upkeep_usage();
     return 0;

@@ -31,8 +31,7 @@ std::vector<MissionPairRecord> run_upkeep_pairs(const UpkeepPairsOptions& option
                                                 std::ostream& out, std::ostream& progress);
 
 // The CLI entry point; returns the process exit code.
-int run_upkeep_pairs_cli(std::span<const std::string> args, std::ostream& out,
-                         std::ostream& err);
+int run_upkeep_pairs_cli(std::span<const std::string> args, std::ostream& out, std::ostream& err);
 
 }  // namespace vlpg::server
 

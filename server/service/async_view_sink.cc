@@ -104,7 +104,8 @@ void AsyncViewSink::keep(const Pending& pending) {
   bool inserted = false;
   try {
     const InsertResult result =
-        graph_.insert_view({f.stamp_s, f.camera_pose, *embedding}, previous_, pending.mission).insert;
+        graph_.insert_view({f.stamp_s, f.camera_pose, *embedding}, previous_, pending.mission)
+            .insert;
     if (result.inserted()) {
       previous_ = result.id;
       inserted = true;

@@ -44,6 +44,8 @@ void StaleViewCalibrationOptions::validate() const {
   checks.require(max_range_m >= min_range_m && std::isfinite(max_range_m), "max_range_m",
                  max_range_m, ">= min_range_m");
   checks.require(aim_rad >= 0.0 && aim_rad <= std::numbers::pi, "aim_rad", aim_rad, "in [0, pi]");
+  checks.require(look_rad >= 0.0 && look_rad <= std::numbers::pi, "look_rad", look_rad,
+                 "in [0, pi]");
   checks.require(max_attempts >= pairs, "max_attempts", max_attempts, ">= pairs");
 }
 
@@ -70,7 +72,8 @@ StaleViewCalibration calibrate_stale_views(const World& stored_world, const Worl
   std::uint64_t sequence = 0;
   for (int attempt = 0; attempt < options.max_attempts && c.pairs < options.pairs; ++attempt) {
     const Pose2& at = instances[static_cast<std::size_t>(attempt) % instances.size()];
-    const double range = options.min_range_m + (options.max_range_m - options.min_range_m) * unit(rng);
+    const double range =
+        options.min_range_m + (options.max_range_m - options.min_range_m) * unit(rng);
     const double bearing = 2.0 * std::numbers::pi * unit(rng);
     const Pose2 a{at.x + range * std::cos(bearing), at.y + range * std::sin(bearing),
                   bearing + std::numbers::pi + (2.0 * unit(rng) - 1.0) * options.aim_rad};
@@ -86,11 +89,18 @@ StaleViewCalibration calibrate_stale_views(const World& stored_world, const Worl
     const double d = 2.0 * std::numbers::pi * unit(rng);
     const Pose2 b{a.x + r * std::cos(d), a.y + r * std::sin(d),
                   a.theta + (2.0 * unit(rng) - 1.0) * options.heading_rad};
-    const auto fresh = view_at(fresh_world, b, robot, embed, sequence++);
-    if (!fresh) continue;
+    StaleViews stale(fresh_world.map, query.fov, rule);  // One mission's views there.
+    bool retired = false;
+    bool embedded = true;
+    for (const double turn : {0.0, -options.look_rad, options.look_rad}) {
+      const Pose2 look{b.x, b.y, b.theta + turn};
+      const auto fresh = view_at(fresh_world, look, robot, embed, sequence++);
+      embedded = embedded && fresh.has_value();
+      if (fresh) retired = !stale.review(graph, {1.0, look, *fresh}, mission).empty() || retired;
+    }
+    if (!embedded) continue;
     ++c.pairs;
-    StaleViews stale(fresh_world.map, query.fov, rule);  // A mission's first view there.
-    c.stale += stale.review(graph, {1.0, b, *fresh}, mission).empty() ? 0 : 1;
+    c.stale += retired ? 1 : 0;
   }
   if (c.pairs < kMinPairs) {
     throw std::runtime_error("stale-view calibration: only " + std::to_string(c.pairs) +

@@ -16,19 +16,21 @@ namespace vlpg::server {
 // How the stale rule is checked for one encoder on revisits, as a mission revisits a viewpoint:
 // a stored view of an object (a camera 'min_range_m'..'max_range_m' from an instance, facing it
 // within 'aim_rad', whose view scores p(object) >= the rule's shown_probability), then a fresh
-// view within 'radius_m' and 'heading_rad' of it, both embedded as the service embeds a robot's
+// view within 'radius_m' and 'heading_rad' of it and two more turned 'look_rad' to either side (a
+// mission looking around at a viewpoint), all embedded as the service embeds a robot's
 // frame (pixels for CLIP, the privileged view and its own noise draw for the simulated
 // encoder), the fresh one in the world as it is now. The detector is not asked (the rule's
 // worst case). In an unchanged world every stale verdict is a false one.
 struct StaleViewCalibrationOptions {
-  int pairs = 100;             // Revisit pairs whose stored view shows the object, >= 10.
-  double radius_m = 0.15;      // The missions' goal tolerance, m, > 0.
-  double heading_rad = 0.15;   // ... and heading tolerance, rad, in (0, pi].
-  double min_range_m = 1.0;    // Stored camera from the instance's centre, m, > 0.
-  double max_range_m = 3.0;    // m, >= min_range_m.
-  double aim_rad = 0.5;        // Heading off the instance's bearing, rad, in [0, pi].
-  std::uint64_t seed = 1;      // Of the poses (and the simulated encoder's noise draws).
-  int max_attempts = 3000;     // Poses tried at most, >= pairs.
+  int pairs = 100;            // Revisit pairs whose stored view shows the object, >= 10.
+  double radius_m = 0.15;     // The missions' goal tolerance, m, > 0.
+  double heading_rad = 0.15;  // ... and heading tolerance, rad, in (0, pi].
+  double min_range_m = 1.0;   // Stored camera from the instance's centre, m, > 0.
+  double max_range_m = 3.0;   // m, >= min_range_m.
+  double aim_rad = 0.5;       // Heading off the instance's bearing, rad, in [0, pi].
+  double look_rad = 0.4;      // The revisit looks this far to either side too, rad, in [0, pi].
+  std::uint64_t seed = 1;     // Of the poses (and the simulated encoder's noise draws).
+  int max_attempts = 3000;    // Poses tried at most, >= pairs.
 
   // Throws std::invalid_argument naming the field when a value is out of range.
   void validate() const;

@@ -34,7 +34,8 @@ const OccupancyGrid& room() {
   static const OccupancyGrid grid = [] {
     OccupancyGrid g = OccupancyGrid::filled(80, 80, 0.05, Pose2{}, OccupancyGrid::kFree);
     for (int i = 0; i < 80; ++i) {
-      for (const CellIndex c : {CellIndex{i, 0}, CellIndex{i, 79}, CellIndex{0, i}, CellIndex{79, i}}) {
+      for (const CellIndex c :
+           {CellIndex{i, 0}, CellIndex{i, 79}, CellIndex{0, i}, CellIndex{79, i}}) {
         g.set_value(c, OccupancyGrid::kOccupied);
       }
     }

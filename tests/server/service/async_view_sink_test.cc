@@ -93,7 +93,8 @@ TEST_F(AsyncViewSinkTest, KeepsNovelViewsChainedByOdometryAndBreaksTheChainOnReq
   AsyncViewSink sink(*graph_, embedding(), log_, {16});  // Room for every frame: none dropped.
   // Five new places 0.8 m apart (beyond the novelty radius), then the first place again with
   // the same view (eq. 2: redundant), then a frame without pixels.
-  for (int k = 0; k < 5; ++k) sink.offer(frame_at(k + 1, Pose2{1.0 + 0.8 * k, 6.0, 0.0}, k), std::nullopt);
+  for (int k = 0; k < 5; ++k)
+    sink.offer(frame_at(k + 1, Pose2{1.0 + 0.8 * k, 6.0, 0.0}, k), std::nullopt);
   sink.offer(frame_at(6, Pose2{1.0, 6.0, 0.0}, 0), std::nullopt);
   sink.offer(frame_at(7, Pose2{1.0, 6.0, 0.0}, -1), std::nullopt);
   sink.flush();
