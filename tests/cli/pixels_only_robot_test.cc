@@ -22,14 +22,12 @@ using std::chrono::seconds;
 // graph is explored in-process with CLIP (`vlpg-nav explore --perception clip`) and the robot
 // plans in a saved map of the house (--known-map), as one localizing in an earlier SLAM map.
 constexpr bool kExplorationsEndpoint = true;
-// Flip once every run's mission must end "succeeded" with the object in view. A mission that
-// reaches a viewpoint or sees the object must already (below): before MaskCLIP boxes were scored
-// on the probability scale no CLIP mission could confirm one (tests/api/clip_mission_test.cc).
-// Left false because 2 of 5 runs never got there: from where the robot's exploration ended
-// (e.g. (3.2, 9.0) in a bedroom) the navigator made no progress towards the viewpoint by the
-// start in the robot's own map ("no progress ... giving the viewpoint up" after 30 s), and local
-// search then had no viewpoint to offer in that map. Navigation, not the mission's perception.
-constexpr bool kServiceMissionFindsIt = false;
+// Every run's mission must end "succeeded" with the object in view. Before MaskCLIP boxes were
+// scored on the probability scale no CLIP mission could confirm one
+// (tests/api/clip_mission_test.cc); before the waypoint follower passed a waypoint only in line
+// of sight of the next, 2 of 5 runs stalled where exploration had left the robot (e.g. (3.2,
+// 9.0) in a bedroom), aiming past a corner. With both fixed, 4 of 4 runs succeeded (43-96 s).
+constexpr bool kServiceMissionFindsIt = true;
 // The in-process exploration's length: tests/server/cli/clip_path_test.cc's, after which the
 // shipped model finds kMission; the robot's own exploration (the endpoint) gets 120 s.
 constexpr double kExploreRobotSeconds = kExplorationsEndpoint ? 120.0 : 60.0;
